@@ -46,21 +46,14 @@ namespace SailingPlus.ARWater.AR
         {
             if (problems == BackgroundPlaneProblems.None) return string.Empty;
             var text = new StringBuilder();
-            Append(text, problems, BackgroundPlaneProblems.DefaultLayer, "The background plane is on the Default layer: put it on a layer of its own (the main camera must not draw it, and nothing else may be on it).");
-            Append(text, problems, BackgroundPlaneProblems.WaterLayer, "The background plane is on the water's layer, which the reflection never draws: put it on a layer of its own.");
-            Append(text, problems, BackgroundPlaneProblems.MainCameraDrawsLayer, "The main camera draws the background plane's layer: the camera image shows twice. Remove the layer from the main camera's culling mask.");
-            Append(text, problems, BackgroundPlaneProblems.NoReflection, "No PlanarReflection to follow: set one. The plane is not placed.");
-            Append(text, problems, BackgroundPlaneProblems.NoMainCamera, "No main camera found (XR Origin camera or the camera tagged MainCamera): set one, so its culling mask can leave the plane out.");
-            Append(text, problems, BackgroundPlaneProblems.NoMaterial, "The background plane's MeshRenderer has no material: assign the Sailing+/AR Water/Background Plane material.");
-            Append(text, problems, BackgroundPlaneProblems.NotPlanar, "The water's reflection is not Planar (quality tier or toggle): nothing renders this plane.");
+            ProblemText.Append(text, problems, BackgroundPlaneProblems.DefaultLayer, "The background plane is on the Default layer: put it on a layer of its own (the main camera must not draw it, and nothing else may be on it).");
+            ProblemText.Append(text, problems, BackgroundPlaneProblems.WaterLayer, "The background plane is on the water's layer, which the reflection never draws: put it on a layer of its own.");
+            ProblemText.Append(text, problems, BackgroundPlaneProblems.MainCameraDrawsLayer, "The main camera draws the background plane's layer: the camera image shows twice. Remove the layer from the main camera's culling mask.");
+            ProblemText.Append(text, problems, BackgroundPlaneProblems.NoReflection, "No PlanarReflection to follow: set one. The plane is not placed.");
+            ProblemText.Append(text, problems, BackgroundPlaneProblems.NoMainCamera, "No main camera found (XR Origin camera or the camera tagged MainCamera): set one, so its culling mask can leave the plane out.");
+            ProblemText.Append(text, problems, BackgroundPlaneProblems.NoMaterial, "The background plane's MeshRenderer has no material: assign the Sailing+/AR Water/Background Plane material.");
+            ProblemText.Append(text, problems, BackgroundPlaneProblems.NotPlanar, "The water's reflection is not Planar (quality tier or toggle): nothing renders this plane.");
             return text.ToString();
-        }
-
-        static void Append(StringBuilder text, BackgroundPlaneProblems problems, BackgroundPlaneProblems flag, string line)
-        {
-            if ((problems & flag) == 0) return;
-            if (text.Length > 0) text.Append('\n');
-            text.Append(line);
         }
     }
 }

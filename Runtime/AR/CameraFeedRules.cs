@@ -55,19 +55,12 @@ namespace SailingPlus.ARWater.AR
         {
             if (problems == CameraFeedProblems.None) return string.Empty;
             var text = new StringBuilder();
-            Append(text, problems, CameraFeedProblems.NoSession, "No active ARSession: there is no camera image to copy. Refraction uses URP's opaque texture if it is on; the background plane is black.");
-            Append(text, problems, CameraFeedProblems.Unsupported, "AR is not supported on this device: no camera image. Refraction uses URP's opaque texture if it is on; the background plane is black.");
-            Append(text, problems, CameraFeedProblems.CameraBackgroundDisabled, "The ARCameraBackground on this camera is disabled: no camera image to copy.");
-            Append(text, problems, CameraFeedProblems.NoBackgroundMaterial, "ARCameraBackground has no material (no camera subsystem running, or its custom material is empty): no camera image to copy.");
-            Append(text, problems, CameraFeedProblems.ImageStabilization, "Image stabilization is on: the copy uses the display matrix and may be slightly misaligned with the stabilized background.");
+            ProblemText.Append(text, problems, CameraFeedProblems.NoSession, "No active ARSession: there is no camera image to copy. Refraction uses URP's opaque texture if it is on; the background plane is black.");
+            ProblemText.Append(text, problems, CameraFeedProblems.Unsupported, "AR is not supported on this device: no camera image. Refraction uses URP's opaque texture if it is on; the background plane is black.");
+            ProblemText.Append(text, problems, CameraFeedProblems.CameraBackgroundDisabled, "The ARCameraBackground on this camera is disabled: no camera image to copy.");
+            ProblemText.Append(text, problems, CameraFeedProblems.NoBackgroundMaterial, "ARCameraBackground has no material (no camera subsystem running, or its custom material is empty): no camera image to copy.");
+            ProblemText.Append(text, problems, CameraFeedProblems.ImageStabilization, "Image stabilization is on: the copy uses the display matrix and may be slightly misaligned with the stabilized background.");
             return text.ToString();
-        }
-
-        static void Append(StringBuilder text, CameraFeedProblems problems, CameraFeedProblems flag, string line)
-        {
-            if ((problems & flag) == 0) return;
-            if (text.Length > 0) text.Append('\n');
-            text.Append(line);
         }
     }
 }

@@ -56,26 +56,19 @@ namespace SailingPlus.ARWater.AR
         {
             if (problems == LightEstimationProblems.None) return string.Empty;
             var text = new StringBuilder();
-            Append(text, problems, LightEstimationProblems.NoCameraManager,
+            ProblemText.Append(text, problems, LightEstimationProblems.NoCameraManager,
                 "No ARCameraManager on this GameObject and none assigned: there is no light estimate to apply. Put the component on the AR camera.");
-            Append(text, problems, LightEstimationProblems.NotRequested,
+            ProblemText.Append(text, problems, LightEstimationProblems.NotRequested,
                 "The ARCameraManager requests no light estimation: set its Light Estimation (e.g. Main Light Direction, Main Light Intensity and Ambient Spherical Harmonics, ARCore's Environmental HDR).");
-            Append(text, problems, LightEstimationProblems.NotSupported,
+            ProblemText.Append(text, problems, LightEstimationProblems.NotSupported,
                 "This device estimates none of the requested light (" + requested + "): the scene keeps its own light.");
-            Append(text, problems, LightEstimationProblems.PartlySupported,
+            ProblemText.Append(text, problems, LightEstimationProblems.PartlySupported,
                 "This device estimates " + current + " of the requested " + requested + "; the rest keeps the scene's values.");
-            Append(text, problems, LightEstimationProblems.NoTargetLight,
+            ProblemText.Append(text, problems, LightEstimationProblems.NoTargetLight,
                 "No target light and no sun in the Lighting settings: only the ambient light follows the estimate. Assign the scene's Directional Light.");
-            Append(text, problems, LightEstimationProblems.NotDirectional,
+            ProblemText.Append(text, problems, LightEstimationProblems.NotDirectional,
                 "The target light is not directional: URP's main light, which lights the water's glint and the caustics, is a directional light.");
             return text.ToString();
-        }
-
-        static void Append(StringBuilder text, LightEstimationProblems problems, LightEstimationProblems flag, string line)
-        {
-            if ((problems & flag) == 0) return;
-            if (text.Length > 0) text.Append('\n');
-            text.Append(line);
         }
     }
 }

@@ -60,22 +60,15 @@ namespace SailingPlus.ARWater
         {
             if (problems == WaterProblems.None) return string.Empty;
             var text = new StringBuilder();
-            Append(text, problems, WaterProblems.MissingMaterial, "No water material: assign one on the WaterSurface or its MeshRenderer. The water is off.");
-            Append(text, problems, WaterProblems.ZeroSize, "The water size must be positive in both directions. The water is off.");
-            Append(text, problems, WaterProblems.InvalidTransform, "The water's position or rotation is not a number. The water is off.");
-            Append(text, problems, WaterProblems.NotHorizontal, "The water plane is not horizontal (its up is not the world up). Caustics are off.");
-            Append(text, problems, WaterProblems.MissingFlowMap, "The water material has no flow map (_FlowMap). Distortion is off.");
-            Append(text, problems, WaterProblems.MissingNormalMap, "The water material has no normal map (_NormalMap). Distortion is off.");
-            Append(text, problems, WaterProblems.PipelineNotUniversal, "The active render pipeline is not URP (Graphics settings). Planar reflection falls back to the analytic background.");
-            Append(text, problems, WaterProblems.MissingPlanarReflection, "Reflection is Planar but no PlanarReflection is enabled on the water. It falls back to the analytic background.");
+            ProblemText.Append(text, problems, WaterProblems.MissingMaterial, "No water material: assign one on the WaterSurface or its MeshRenderer. The water is off.");
+            ProblemText.Append(text, problems, WaterProblems.ZeroSize, "The water size must be positive in both directions. The water is off.");
+            ProblemText.Append(text, problems, WaterProblems.InvalidTransform, "The water's position or rotation is not a number. The water is off.");
+            ProblemText.Append(text, problems, WaterProblems.NotHorizontal, "The water plane is not horizontal (its up is not the world up). Caustics are off.");
+            ProblemText.Append(text, problems, WaterProblems.MissingFlowMap, "The water material has no flow map (_FlowMap). Distortion is off.");
+            ProblemText.Append(text, problems, WaterProblems.MissingNormalMap, "The water material has no normal map (_NormalMap). Distortion is off.");
+            ProblemText.Append(text, problems, WaterProblems.PipelineNotUniversal, "The active render pipeline is not URP (Graphics settings). Planar reflection falls back to the analytic background.");
+            ProblemText.Append(text, problems, WaterProblems.MissingPlanarReflection, "Reflection is Planar but no PlanarReflection is enabled on the water. It falls back to the analytic background.");
             return text.ToString();
-        }
-
-        static void Append(StringBuilder text, WaterProblems problems, WaterProblems flag, string line)
-        {
-            if ((problems & flag) == 0) return;
-            if (text.Length > 0) text.Append('\n');
-            text.Append(line);
         }
     }
 }
