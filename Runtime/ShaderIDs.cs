@@ -25,6 +25,9 @@ namespace SailingPlus.ARWater
         public static readonly int Shininess = Shader.PropertyToID("_Shininess");
         public static readonly int FlowPhase = Shader.PropertyToID("_FlowPhase");
         public static readonly int ReflectionTex = Shader.PropertyToID("_ReflectionTex");
+        public static readonly int BackgroundPlane = Shader.PropertyToID("_BackgroundPlane");
+        public static readonly int BackgroundU = Shader.PropertyToID("_BackgroundU");
+        public static readonly int BackgroundV = Shader.PropertyToID("_BackgroundV");
 
         // Caustics material.
         public static readonly int SunMap = Shader.PropertyToID("_SunMap");
@@ -38,9 +41,6 @@ namespace SailingPlus.ARWater
 
         // Globals.
         public static readonly int CameraFeedTex = Shader.PropertyToID("_ARWaterCameraFeedTex");
-        public static readonly int BackgroundPlane = Shader.PropertyToID("_ARWaterBackgroundPlane");
-        public static readonly int BackgroundU = Shader.PropertyToID("_ARWaterBackgroundU");
-        public static readonly int BackgroundV = Shader.PropertyToID("_ARWaterBackgroundV");
 
         // Material keywords (local).
         public const string KeywordDistortion = "_DISTORTION";

@@ -21,7 +21,7 @@ float4 ARWaterAnalyticBackgroundHit(float3 positionWS, float3 cameraPositionWS, 
 }
 
 // The background quad's UV at a world point on the plane: uv = (dot(p, u.xyz) + u.w, dot(p, v.xyz) + v.w)
-// (u, v = _ARWaterBackgroundU/V, BackgroundOrbit.PlaneUVMapping); edgeFade = width of the fade towards the
+// (u, v = the water's _BackgroundU/V, BackgroundOrbit.PlaneUVMapping); edgeFade = width of the fade towards the
 // quad's edges in UV (_BackgroundFade). Float throughout: hit points metres away need the precision.
 // Returns xy = uv clamped to [0, 1], z = visibility: 0 off the quad, rising to 1 over edgeFade inside its edges.
 float3 ARWaterBackgroundUV(float3 hitWS, float4 u, float4 v, half edgeFade)

@@ -51,6 +51,14 @@ Shader "Sailing+/AR Water/Water"
         _Shininess("Shininess", Float) = 512
         // Flow phase, written by C# every frame (WaterClock.FlowPhase): x = phase, yz = jump base.
         [HideInInspector] _FlowPhase("Flow Phase", Vector) = (0, 0, 0, 0)
+        // The Low tier's analytic background, written by C# per camera (PlanarReflection): its world plane
+        // (n.xyz, d), n towards the camera. Per material, so each water has its own.
+        [HideInInspector] _BackgroundPlane("Background Plane", Vector) = (0, 0, 0, 0)
+        // Written by C# per camera: the camera image's layout on that plane as BackgroundPlane's quad shows it,
+        // u = dot(p, U.xyz) + U.w for a world point p on it.
+        [HideInInspector] _BackgroundU("Background U", Vector) = (0, 0, 0, 0)
+        // Written by C# per camera: v = dot(p, V.xyz) + V.w.
+        [HideInInspector] _BackgroundV("Background V", Vector) = (0, 0, 0, 0)
         // This water's planar reflection, set by C# before each camera renders.
         [HideInInspector][NoScaleOffset] _ReflectionTex("Reflection", 2D) = "black" {}
         // Inspector toggle of _DISTORTION (flow-distorted normals; off = the flat "base shader"); not set from C#.

@@ -99,8 +99,8 @@ half4 WaterPassFragment(Varyings input) : SV_Target
     float2 reflectionUV = ARWaterReflectionUV(screenUV, normalWS, _ReflectionDistortion);
     half3 reflection = SAMPLE_TEXTURE2D(_ReflectionTex, sampler_ReflectionTex, reflectionUV).rgb;
   #else
-    float4 hit = ARWaterAnalyticBackgroundHit(input.positionWS, _WorldSpaceCameraPos, normalWS, _ARWaterBackgroundPlane);
-    float3 image = ARWaterBackgroundUV(hit.xyz, _ARWaterBackgroundU, _ARWaterBackgroundV, _BackgroundFade);
+    float4 hit = ARWaterAnalyticBackgroundHit(input.positionWS, _WorldSpaceCameraPos, normalWS, _BackgroundPlane);
+    float3 image = ARWaterBackgroundUV(hit.xyz, _BackgroundU, _BackgroundV, _BackgroundFade);
     half3 reflection = SAMPLE_TEXTURE2D(_ARWaterCameraFeedTex, sampler_ARWaterCameraFeedTex, image.xy).rgb;
     // Where the reflected ray misses the background or meets it off the quad there is nothing to reflect:
     // the water shows what is behind it instead of the paper's black.

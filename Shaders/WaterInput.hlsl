@@ -12,6 +12,9 @@ CBUFFER_START(UnityPerMaterial)
     float4 _FlowPhase;
     half4 _WaterColor;
     float4 _Jump;
+    float4 _BackgroundPlane;
+    float4 _BackgroundU;
+    float4 _BackgroundV;
     float _Tiling;
     float _FlowSpeed;
     float _FlowStrength;

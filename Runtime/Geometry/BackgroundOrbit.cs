@@ -151,7 +151,7 @@ namespace SailingPlus.ARWater
         }
 
         // The analytic tier's plane: (n, d) with n = -yawForward, through the plane's centre.
-        // n points towards the camera (the side the Quad shows), as _ARWaterBackgroundPlane expects.
+        // n points towards the camera (the side the Quad shows), as the water's _BackgroundPlane expects.
         public static Vector4 AnalyticPlane(Pose planePose)
         {
             Pose pose = SafePose(planePose);

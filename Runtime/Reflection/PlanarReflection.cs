@@ -126,6 +126,7 @@ namespace SailingPlus.ARWater
             bool matricesValid = WaterValidation.IsFinite(view) && WaterValidation.IsFinite(projection);
 
             bool hasPlane = _water.TryGetPlane(out Vector4 plane);
+            Material material = _water.runtimeMaterial;
             Pose background = default;
             if (matricesValid)
             {
@@ -134,16 +135,16 @@ namespace SailingPlus.ARWater
                 // The analytic tier's plane and the camera image's layout on it: the rectangle BackgroundPlane's quad
                 // covers for this camera, so both tiers reflect the same picture. Harmless under the other tiers
                 // (the shader only reads them there). Without a water plane TryGetPlane left it zero: the camera's own view.
+                // On this water's material, not global: each water has its own plane, and this camera renders next.
                 Vector2 backgroundSize = BackgroundOrbit.ReflectedPlaneSize(background, view, projection, plane, _backgroundMinimumSize);
                 BackgroundOrbit.PlaneUVMapping(background, backgroundSize, out Vector4 u, out Vector4 v);
-                Shader.SetGlobalVector(ShaderIDs.BackgroundPlane, BackgroundOrbit.AnalyticPlane(background));
-                Shader.SetGlobalVector(ShaderIDs.BackgroundU, u);
-                Shader.SetGlobalVector(ShaderIDs.BackgroundV, v);
+                material.SetVector(ShaderIDs.BackgroundPlane, BackgroundOrbit.AnalyticPlane(background));
+                material.SetVector(ShaderIDs.BackgroundU, u);
+                material.SetVector(ShaderIDs.BackgroundV, v);
             }
 
             if (!_water.effects.needsReflectionCamera) return;
 
-            Material material = _water.runtimeMaterial;
             float height = 0f;
             bool inView = false;
             if (matricesValid && hasPlane)

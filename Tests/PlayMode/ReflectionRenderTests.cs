@@ -82,6 +82,34 @@ namespace SailingPlus.ARWater.Tests
             Assert.That(GL.invertCulling, Is.False);
         }
 
+        // The analytic tier's background plane is per material: a second water further away keeps its own plane.
+        [UnityTest]
+        public IEnumerator EachWaterKeepsItsOwnAnalyticBackground()
+        {
+            _scene = WaterScene.Create(_shader, new Vector3(0f, 1.5f, -2f));
+            var other = new GameObject("Second Water", typeof(MeshFilter), typeof(MeshRenderer));
+            other.transform.position = new Vector3(0f, 0f, 3f);
+            var otherMaterial = new Material(_shader);
+            other.GetComponent<MeshRenderer>().sharedMaterial = otherMaterial;
+            var otherWater = other.AddComponent<WaterSurface>();
+            otherWater.size = new Vector2(2f, 2f);
+            other.AddComponent<PlanarReflection>();
+            try
+            {
+                yield return Frames(3);
+                Vector4 near = _scene.water.runtimeMaterial.GetVector(ShaderIDs.BackgroundPlane);
+                Vector4 far = otherWater.runtimeMaterial.GetVector(ShaderIDs.BackgroundPlane);
+                Assert.That(near, Is.Not.EqualTo(Vector4.zero), "the reflection must have set the plane for the check to mean anything");
+                Assert.That(far, Is.Not.EqualTo(near));
+                Assert.That(otherWater.runtimeMaterial.GetVector(ShaderIDs.BackgroundU), Is.Not.EqualTo(_scene.water.runtimeMaterial.GetVector(ShaderIDs.BackgroundU)));
+            }
+            finally
+            {
+                Object.Destroy(other);
+                Object.Destroy(otherMaterial);
+            }
+        }
+
         [UnityTest]
         public IEnumerator DisablingTheWaterPutsTheOriginalMaterialBack()
         {

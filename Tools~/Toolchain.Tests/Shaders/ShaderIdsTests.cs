@@ -64,7 +64,7 @@ namespace SailingPlus.ARWater.Tools.Tests.Shaders
             foreach (string k in shaders.SelectMany(s => s.AllPasses()).SelectMany(p => p.KeywordDirectives).SelectMany(d => d.Keywords()))
                 Assert.That(keywords, Does.Contain(k), "keyword missing from ShaderIDs.cs");
             var arGlobals = DeclaredGlobals().Where(g => g.StartsWith("_ARWater", StringComparison.Ordinal)).ToList();
-            Assert.That(arGlobals, Is.EquivalentTo(new[] { "_ARWaterCameraFeedTex", "_ARWaterBackgroundPlane", "_ARWaterBackgroundU", "_ARWaterBackgroundV" }));
+            Assert.That(arGlobals, Is.EquivalentTo(new[] { "_ARWaterCameraFeedTex" }));
             foreach (string g in arGlobals) Assert.That(ids, Does.Contain(g));
         }
 

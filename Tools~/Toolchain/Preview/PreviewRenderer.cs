@@ -17,8 +17,8 @@ namespace SailingPlus.ARWater.Tools.Preview
     // on lavapipe, with the package's own .shader code compiled by the toolchain:
     //  0. the simulated phone camera films the procedural room (PreviewWorld + Sensor: the "camera image");
     //  1. ARCameraFeed (Application.onBeforeRender): reduced copy of the camera image -> _ARWaterCameraFeedTex;
-    //  2. PlanarReflection (beginCameraRendering): _ARWaterBackgroundPlane/U/V (the background quad's plane and UV
-    //     layout, for the analytic tier); the mirrored camera with the water as
+    //  2. PlanarReflection (beginCameraRendering): the water's _BackgroundPlane/U/V (the background quad's plane and
+    //     UV layout, for the analytic tier); the mirrored camera with the water as
     //     oblique near plane renders the virtual objects and the orbiting background plane (BackgroundPlane.shader)
     //     with inverted culling into _ReflectionTex (ReflectionTextureSize);
     //  3. the main camera: AR background (the camera image), opaques, the caustics plane (queue AlphaTest),
@@ -131,7 +131,7 @@ namespace SailingPlus.ARWater.Tools.Preview
             var camera = new UnityCamera(pose.Position, pose.Rotation, projection, pose.Near, pose.Far, w, h);
             result.Camera = camera;
             var backgroundQuad = BackgroundPlane(settings, camera);
-            var globals = Globals(backgroundQuad);
+            var globals = Globals();
             var globalTextures = new Dictionary<string, GpuTexture>(StringComparer.Ordinal);
 
             // 0. The simulated phone camera (not Unity): the room, supersampled, through the "sensor".
@@ -154,6 +154,12 @@ namespace SailingPlus.ARWater.Tools.Preview
             globalTextures["_ARWaterCameraFeedTex"] = _targets.Feed;
 
             var water = WaterMaterial(settings);
+            // PlanarReflection (beginCameraRendering, every tier): the background quad's plane and the camera
+            // image's layout on it, on the water's material, for the analytic tier.
+            BackgroundOrbit.PlaneUVMapping(backgroundQuad.Pose, backgroundQuad.Size, out var backgroundU, out var backgroundV);
+            water.Set("_BackgroundPlane", V(BackgroundOrbit.AnalyticPlane(backgroundQuad.Pose)));
+            water.Set("_BackgroundU", V(backgroundU));
+            water.Set("_BackgroundV", V(backgroundV));
             var caustics = CausticsMaterial(settings, water);
             result.NormalMapMipLevel = ChooseMipLevels(camera, water, caustics);
 
@@ -339,15 +345,11 @@ namespace SailingPlus.ARWater.Tools.Preview
             return new BackgroundQuad(pose, BackgroundOrbit.ReflectedPlaneSize(pose, camera.WorldToCamera, camera.Projection, water, s.BackgroundMinimumSize));
         }
 
-        Dictionary<string, float[]> Globals(BackgroundQuad background)
+        Dictionary<string, float[]> Globals()
         {
             var light = Scene.Light;
-            BackgroundOrbit.PlaneUVMapping(background.Pose, background.Size, out var u, out var v);
             return new Dictionary<string, float[]>(StringComparer.Ordinal)
             {
-                ["_ARWaterBackgroundPlane"] = V(BackgroundOrbit.AnalyticPlane(background.Pose)),
-                ["_ARWaterBackgroundU"] = V(u),
-                ["_ARWaterBackgroundV"] = V(v),
                 // URP's main light (the water's glint, the caustics' tint) is the room's window light, as a scene's
                 // Directional Light would be once ARLightEstimation drives it: direction towards it, linear colour
                 // times intensity, the same values the simulated room and the boats are lit with.
