@@ -23,6 +23,10 @@ namespace SailingPlus.ARWater
         public static readonly int BackgroundFade = Shader.PropertyToID("_BackgroundFade");
         public static readonly int SpecularStrength = Shader.PropertyToID("_SpecularStrength");
         public static readonly int Shininess = Shader.PropertyToID("_Shininess");
+        public static readonly int DepthRefractionScale = Shader.PropertyToID("_DepthRefractionScale");
+        public static readonly int Absorption = Shader.PropertyToID("_Absorption");
+        public static readonly int EdgeSoftness = Shader.PropertyToID("_EdgeSoftness");
+        public static readonly int DepthTestBias = Shader.PropertyToID("_DepthTestBias");
         public static readonly int FlowPhase = Shader.PropertyToID("_FlowPhase");
         public static readonly int ReflectionTex = Shader.PropertyToID("_ReflectionTex");
 
@@ -49,6 +53,7 @@ namespace SailingPlus.ARWater
         public const string KeywordReflectionOff = "_REFLECTION_OFF";
         public const string KeywordReflectionPlanar = "_REFLECTION_PLANAR";
         public const string KeywordReflectionAnalytic = "_REFLECTION_ANALYTIC";
+        public const string KeywordDepth = "_DEPTH";
         public const string KeywordCaustics = "_CAUSTICS";
     }
 }

@@ -37,6 +37,10 @@ Shader "Sailing+/AR Water/Caustics"
         _NormalStrength("Normal Strength", Float) = 1
         // Flow phase, written by C# every frame, the same as the water's so both move alike.
         [HideInInspector] _FlowPhase("Flow Phase", Vector) = (0, 0, 0, 0)
+        // Written by C# per camera: the water's _EdgeSoftness where the real world's depth is in the depth buffer
+        // (the quad lies under the real surface, so it tests its depth that fraction of its distance nearer the
+        // camera, as the water does), else 0.
+        [HideInInspector] _DepthTestBias("Depth Test Bias", Float) = 0
         // Inspector toggle of _DISTORTION (animated normals); not set from C#.
         [Toggle(_DISTORTION)] _Distortion("Distortion", Float) = 1
         // Inspector toggle of _CAUSTICS (off: alpha 0, no texture sample); not set from C#.

@@ -18,6 +18,7 @@ CBUFFER_START(UnityPerMaterial)
     float _CausticsDepth;
     float _SunMapScale;
     half _RefractiveIndex;
+    float _DepthTestBias;
     half _Distortion;
     half _Caustics;
 CBUFFER_END

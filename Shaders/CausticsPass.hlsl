@@ -11,6 +11,7 @@
 #include "Packages/com.unity.render-pipelines.universal/ShaderLibrary/RealtimeLights.hlsl"
 #include "Packages/com.sailingplus.arwater/ShaderLibrary/FlowNormals.hlsl"
 #include "Packages/com.sailingplus.arwater/ShaderLibrary/Caustics.hlsl"
+#include "Packages/com.sailingplus.arwater/ShaderLibrary/WaterDepth.hlsl"
 
 struct Attributes
 {
@@ -33,7 +34,9 @@ Varyings CausticsPassVertex(Attributes input)
 {
     VertexNormalInputs frame = GetVertexNormalInputs(input.normalOS, input.tangentOS);
     Varyings output;
-    output.positionCS = TransformObjectToHClip(input.positionOS.xyz);
+    // The depth test's position: under the real surface the water lies on, the quad would be hidden by its depth
+    // (AR Foundation's occlusion); 0 bias (no real-world depth) is exactly the quad's.
+    output.positionCS = TransformWorldToHClip(ARWaterDepthTestPosition(TransformObjectToWorld(input.positionOS.xyz), _WorldSpaceCameraPos, _DepthTestBias));
     output.uv = input.uv;
     output.normalWS = half3(frame.normalWS);
     output.tangentWS = frame.tangentWS;

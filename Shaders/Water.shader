@@ -49,6 +49,20 @@ Shader "Sailing+/AR Water/Water"
         _SpecularStrength("Specular Strength", Float) = 0.02
         // Blinn-Phong exponent of the glint: higher gives smaller, brighter sparkles carrying the same light.
         _Shininess("Shininess", Float) = 512
+        // Depth tier (_DEPTH, set by C# only where the phone has depth): the water thickness in metres behind the
+        // surface at which the refraction offset is 1.5 times the paper's; it stays the paper's on the surface the
+        // water lies on and approaches twice it for deep water (objects near the surface move less than deep ones).
+        _DepthRefractionScale("Depth Refraction Scale (m)", Float) = 0.05
+        // Depth tier: Beer-Lambert absorption per metre of water behind the surface; the tint's cover grows from
+        // Water Color's alpha with the thickness (3: half the remaining light is absorbed in about 23 cm).
+        _Absorption("Absorption (1/m)", Float) = 3
+        // Depth tier: where a real object rises through the water, the water fades out over this fraction of the
+        // camera distance (0.03: 3 cm at 1 m) instead of being cut; it is also how far the surface the water lies
+        // on may read in front of it (depth noise) without hiding it. Read by C#, which sets _DepthTestBias.
+        _EdgeSoftness("Edge Softness (fraction of distance)", Float) = 0.03
+        // Written by C# per camera: _EdgeSoftness where the real world's depth is in the depth buffer (the water
+        // then tests its depth that fraction of its distance nearer the camera), else 0.
+        [HideInInspector] _DepthTestBias("Depth Test Bias", Float) = 0
         // Flow phase, written by C# every frame (WaterClock.FlowPhase): x = phase, yz = jump base.
         [HideInInspector] _FlowPhase("Flow Phase", Vector) = (0, 0, 0, 0)
         // This water's planar reflection, set by C# before each camera renders.
@@ -91,6 +105,8 @@ Shader "Sailing+/AR Water/Water"
             #pragma shader_feature_local_fragment _REFLECTION_OFF _REFLECTION_PLANAR _REFLECTION_ANALYTIC
             // Set by C# when URP's opaque texture is off: refract the camera feed instead.
             #pragma multi_compile_local_fragment _ _REFRACTION_FEED
+            // Set by C# only where the real world's depth is in URP's depth texture (ARWaterDepth): the depth tier.
+            #pragma multi_compile_local_fragment _ _DEPTH
 
             #include "Packages/com.sailingplus.arwater/Shaders/WaterInput.hlsl"
             #include "Packages/com.sailingplus.arwater/Shaders/WaterForwardPass.hlsl"

@@ -7,9 +7,18 @@
 // and the main light's glint is added on top in every variant (light, no alpha: it shows over what the
 // water lets through as well), so distortion alone already animates it.
 // Texture samples per fragment: flow map 1 + normal map 2 (_DISTORTION), scene 1 (_REFRACTION),
-// reflection 1 (_REFLECTION_PLANAR or _REFLECTION_ANALYTIC): 5 at most. No loops, no branches.
+// reflection 1 (_REFLECTION_PLANAR or _REFLECTION_ANALYTIC): 5 at most for the paper's effects, and URP's depth
+// texture 1 with the optional depth tier (_DEPTH): 6. No loops, no branches.
+//
+// Depth (ShaderLibrary/WaterDepth.hlsl): where the real world's depth is in the depth buffer (AR Foundation's
+// occlusion), C# sets _DepthTestBias and the vertex stage tests the water's depth that fraction of its distance
+// nearer the camera, so the real surface the water lies on never hides it; real objects in front of it hide it by
+// the depth test alone. Where URP's depth texture holds that depth too, C# also sets _DEPTH: the fragment reads the
+// real surface behind it and scales the refraction and the tint's cover by the water's thickness, and fades out
+// where an object rises through the surface.
 
 #include "Packages/com.unity.render-pipelines.universal/ShaderLibrary/DeclareOpaqueTexture.hlsl"
+#include "Packages/com.unity.render-pipelines.universal/ShaderLibrary/DeclareDepthTexture.hlsl"
 #include "Packages/com.unity.render-pipelines.universal/ShaderLibrary/RealtimeLights.hlsl"
 #include "Packages/com.sailingplus.arwater/ShaderLibrary/FlowNormals.hlsl"
 #include "Packages/com.sailingplus.arwater/ShaderLibrary/Refraction.hlsl"
@@ -17,6 +26,7 @@
 #include "Packages/com.sailingplus.arwater/ShaderLibrary/PlanarReflection.hlsl"
 #include "Packages/com.sailingplus.arwater/ShaderLibrary/AnalyticBackground.hlsl"
 #include "Packages/com.sailingplus.arwater/ShaderLibrary/Specular.hlsl"
+#include "Packages/com.sailingplus.arwater/ShaderLibrary/WaterDepth.hlsl"
 
 struct Attributes
 {
@@ -42,7 +52,8 @@ Varyings WaterPassVertex(Attributes input)
     VertexPositionInputs position = GetVertexPositionInputs(input.positionOS.xyz);
     VertexNormalInputs frame = GetVertexNormalInputs(input.normalOS, input.tangentOS);
     Varyings output;
-    output.positionCS = position.positionCS;
+    // The depth test's position (0 bias: exactly the water's); screenPos keeps the water's own eye depth in w.
+    output.positionCS = TransformWorldToHClip(ARWaterDepthTestPosition(position.positionWS, _WorldSpaceCameraPos, _DepthTestBias));
     output.uv = input.uv;
     output.positionWS = position.positionWS;
     output.normalWS = half3(frame.normalWS);
@@ -82,15 +93,29 @@ half4 WaterPassFragment(Varyings input) : SV_Target
     half3 normalWS = WaterSurfaceNormal(input);
     float2 screenUV = ARWaterScreenUV(input.screenPos);
     // World positions stay float: a mediump difference of metres-scale positions would band.
-    float3 viewDirWS = normalize(_WorldSpaceCameraPos - input.positionWS);
+    float3 toCamera = _WorldSpaceCameraPos - input.positionWS;
+    float3 viewDirWS = normalize(toCamera);
+
+#if defined(_DEPTH)
+    // The real surface behind this fragment (URP's depth texture at its own screen UV) against its eye depth.
+    float viewDistance = length(toCamera);
+    float thickness = ARWaterThickness(LinearEyeDepth(SampleSceneDepth(screenUV), _ZBufferParams), input.screenPos.w, viewDistance);
+    half edge = ARWaterDepthEdge(thickness, viewDistance, _DepthTestBias);
+    half refractionStrength = _RefractionStrength * edge * ARWaterDepthRefraction(thickness, _DepthRefractionScale);
+    half cover = ARWaterAbsorbedCover(_WaterColor.a, thickness, _Absorption);
+#else
+    half edge = 1.0;
+    half refractionStrength = _RefractionStrength;
+    half cover = _WaterColor.a;
+#endif
 
 #if defined(_REFRACTION)
-    half3 behind = WaterSceneBehind(ARWaterRefractionUV(screenUV, normalWS, _RefractionStrength));
-    half3 body = lerp(behind, _WaterColor.rgb, _WaterColor.a);
+    half3 behind = WaterSceneBehind(ARWaterRefractionUV(screenUV, normalWS, refractionStrength));
+    half3 body = lerp(behind, _WaterColor.rgb, cover);
     half bodyAlpha = 1.0;
 #else
-    half3 body = _WaterColor.rgb * _WaterColor.a;
-    half bodyAlpha = _WaterColor.a;
+    half3 body = _WaterColor.rgb * cover;
+    half bodyAlpha = cover;
 #endif
 
 #if defined(_REFLECTION_PLANAR) || defined(_REFLECTION_ANALYTIC)
@@ -117,7 +142,8 @@ half4 WaterPassFragment(Varyings input) : SV_Target
 
     half3 color = body * (1.0 - k) + reflection * k + glint;
     half alpha = 1.0 - (1.0 - bodyAlpha) * (1.0 - k);
-    return half4(color, alpha);
+    // Premultiplied, so the soft edge scales colour and alpha alike (1 without the depth tier).
+    return half4(color, alpha) * edge;
 }
 
 #endif // SAILINGPLUS_ARWATER_WATER_FORWARD_PASS_INCLUDED

@@ -24,6 +24,10 @@ CBUFFER_START(UnityPerMaterial)
     half _BackgroundFade;
     half _SpecularStrength;
     half _Shininess;
+    half _DepthRefractionScale;
+    half _Absorption;
+    float _EdgeSoftness;
+    float _DepthTestBias;
     half _Distortion;
     half _Refraction;
     half _Reflection;

@@ -1,12 +1,15 @@
 using System;
 using UnityEngine;
+using UnityEngine.Rendering;
 
 namespace SailingPlus.ARWater
 {
     // The paper's caustics (section 3.2.3): there is no ground mesh in AR, so a quad the size of the water
     // sits just under it (CausticsPlacement: the water lies on the real ground) and draws only the bright
     // caustic lines (alpha = saturate(r + g + b)); `depth` is the water depth the sun-map lookup pretends.
-    // Its runtime material gets the water's flow block every frame, so the lines move with the water above.
+    // Its runtime material gets the water's flow block every frame, so the lines move with the water above. Before
+    // each camera, where the real world's depth is in the depth buffer (EnvironmentDepth), it tests its depth nearer
+    // the camera by the water's Edge Softness, as the water does: the quad lies under the real ground.
     [DisallowMultipleComponent]
     [RequireComponent(typeof(MeshFilter), typeof(MeshRenderer))]
     [AddComponentMenu("Sailing+/AR Water/Caustics Plane")]
@@ -31,6 +34,7 @@ namespace SailingPlus.ARWater
         bool _dirty = true;
         ProblemReport _report;
         Action<WaterSurface> _onFlowUpdated;
+        Action<ScriptableRenderContext, Camera> _onBeginCameraRendering;
 
         void OnEnable()
         {
@@ -40,12 +44,15 @@ namespace SailingPlus.ARWater
             _originalMaterial = _renderer.sharedMaterial;
             _rendererWasEnabled = _renderer.enabled;
             _onFlowUpdated ??= OnFlowUpdated;
+            _onBeginCameraRendering ??= OnBeginCameraRendering;
+            RenderPipelineManager.beginCameraRendering += _onBeginCameraRendering;
             _dirty = true;
             Bind();
         }
 
         void OnDisable()
         {
+            RenderPipelineManager.beginCameraRendering -= _onBeginCameraRendering;
             Unbind();
             if (_renderer != null)
             {
@@ -129,6 +136,17 @@ namespace SailingPlus.ARWater
             FlowBlock.Copy(source, _instance);
             _instance.SetFloat(ShaderIDs.CausticsDepth, CausticsPlacement.LookupDepth(_depth));
             CausticsKeywords.ApplyTo(_instance, water.effects);
+        }
+
+        // The water's own material holds the user's Edge Softness; the level is this camera's, whatever order the
+        // cameras' callbacks run in.
+        void OnBeginCameraRendering(ScriptableRenderContext context, Camera camera)
+        {
+            if (_instance == null || _source == null || !_renderer.enabled) return;
+            Material water = _source.runtimeMaterial;
+            if (water == null) return;
+            float bias = EnvironmentDepth.TestBias(EnvironmentDepth.For(camera), water.GetFloat(ShaderIDs.EdgeSoftness));
+            if (_instance.GetFloat(ShaderIDs.DepthTestBias) != bias) _instance.SetFloat(ShaderIDs.DepthTestBias, bias);
         }
     
 #if UNITY_EDITOR

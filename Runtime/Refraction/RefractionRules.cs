@@ -7,10 +7,7 @@ namespace SailingPlus.ARWater
         // What URP does for a camera: its own override, or the pipeline asset's "Opaque Texture" when it has
         // no UniversalAdditionalCameraData (Scene view) or says "Use Pipeline Settings".
         public static bool OpaqueTextureAvailable(bool hasCameraData, CameraOverrideOption cameraOption, bool pipelineSupportsOpaqueTexture)
-        {
-            if (!hasCameraData || cameraOption == CameraOverrideOption.UsePipelineSettings) return pipelineSupportsOpaqueTexture;
-            return cameraOption == CameraOverrideOption.On;
-        }
+            => CameraOverride.Resolve(hasCameraData, cameraOption, pipelineSupportsOpaqueTexture);
 
         // The opaque texture holds the camera image and the boats and caustics under the water, so it wins;
         // the camera-feed copy is the fallback; with neither, refraction would sample nothing and is off.

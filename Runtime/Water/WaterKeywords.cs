@@ -10,20 +10,25 @@ namespace SailingPlus.ARWater
         public readonly bool refraction;
         public readonly bool refractionFeed;
         public readonly ReflectionMode reflection;
+        // The depth tier: the real world's depth is in URP's depth texture for this camera.
+        public readonly bool depth;
 
-        public WaterKeywords(bool distortion, bool refraction, bool refractionFeed, ReflectionMode reflection)
+        public WaterKeywords(bool distortion, bool refraction, bool refractionFeed, ReflectionMode reflection, bool depth = false)
         {
             this.distortion = distortion;
             this.refraction = refraction;
             this.refractionFeed = refractionFeed;
             this.reflection = reflection;
+            this.depth = depth;
         }
 
-        // The refraction keywords follow the source chosen for the camera: no source, no refraction.
-        public static WaterKeywords For(WaterEffects effects, RefractionSource source)
+        // The refraction keywords follow the source chosen for the camera: no source, no refraction. The depth tier
+        // follows the camera's environment depth: only where URP's depth texture holds it (EnvironmentDepthLevel).
+        public static WaterKeywords For(WaterEffects effects, RefractionSource source, EnvironmentDepthLevel environmentDepth = EnvironmentDepthLevel.None)
         {
             bool refraction = effects.refraction && source != RefractionSource.None;
-            return new WaterKeywords(effects.distortion, refraction, refraction && source == RefractionSource.CameraFeed, effects.reflection);
+            return new WaterKeywords(effects.distortion, refraction, refraction && source == RefractionSource.CameraFeed, effects.reflection,
+                environmentDepth == EnvironmentDepthLevel.DepthTexture);
         }
 
         public bool IsEnabled(string keyword)
@@ -36,6 +41,7 @@ namespace SailingPlus.ARWater
                 case ShaderIDs.KeywordReflectionOff: return reflection == ReflectionMode.Off;
                 case ShaderIDs.KeywordReflectionPlanar: return reflection == ReflectionMode.Planar;
                 case ShaderIDs.KeywordReflectionAnalytic: return reflection == ReflectionMode.Analytic;
+                case ShaderIDs.KeywordDepth: return depth;
                 default: return false;
             }
         }
@@ -49,6 +55,7 @@ namespace SailingPlus.ARWater
             ShaderIDs.KeywordReflectionOff,
             ShaderIDs.KeywordReflectionPlanar,
             ShaderIDs.KeywordReflectionAnalytic,
+            ShaderIDs.KeywordDepth,
         };
 
         public void ApplyTo(Material material)
@@ -61,11 +68,12 @@ namespace SailingPlus.ARWater
         }
 
         public bool Equals(WaterKeywords other)
-            => distortion == other.distortion && refraction == other.refraction && refractionFeed == other.refractionFeed && reflection == other.reflection;
+            => distortion == other.distortion && refraction == other.refraction && refractionFeed == other.refractionFeed && reflection == other.reflection
+               && depth == other.depth;
 
         public override bool Equals(object obj) => obj is WaterKeywords other && Equals(other);
 
-        public override int GetHashCode() => (distortion ? 1 : 0) | (refraction ? 2 : 0) | (refractionFeed ? 4 : 0) | ((int)reflection << 3);
+        public override int GetHashCode() => (distortion ? 1 : 0) | (refraction ? 2 : 0) | (refractionFeed ? 4 : 0) | (depth ? 8 : 0) | ((int)reflection << 4);
 
         public static bool operator ==(WaterKeywords a, WaterKeywords b) => a.Equals(b);
 

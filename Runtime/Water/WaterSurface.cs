@@ -25,6 +25,10 @@ namespace SailingPlus.ARWater
         // The refraction source of the last Game camera that drew the water.
         public RefractionSource refractionSource => _gameCameraSource;
 
+        // The real world's depth the last Game camera rendered the water with (EnvironmentDepth, published by
+        // ARWaterDepth): None on a phone without depth, as in the paper.
+        public EnvironmentDepthLevel environmentDepth => _gameCameraDepth;
+
         // Enabled, with a material and a valid plane and size.
         public bool isReady => _instance != null && (_problems & WaterProblems.Fatal) == 0;
 
@@ -79,6 +83,7 @@ namespace SailingPlus.ARWater
         WaterKeywords _keywords;
         bool _keywordsApplied;
         RefractionSource _gameCameraSource;
+        EnvironmentDepthLevel _gameCameraDepth;
         ProblemReport _problemReport;
         ProblemReport _sourceReport;
         int _planarReflections;
@@ -130,6 +135,7 @@ namespace SailingPlus.ARWater
             _sourceReport.Reset();
             _effects = default;
             _problems = WaterProblems.None;
+            _gameCameraDepth = EnvironmentDepthLevel.None;
         }
 
         void LateUpdate()
@@ -229,18 +235,24 @@ namespace SailingPlus.ARWater
                 hasData ? data.requiresColorOption : CameraOverrideOption.UsePipelineSettings,
                 pipeline != null && pipeline.supportsCameraOpaqueTexture);
             RefractionSource source = RefractionRules.Choose(_effects.refraction, opaque, CameraFeedTexture.isAvailable);
+            EnvironmentDepthLevel depth = EnvironmentDepth.For(camera);
 
             // One material, several cameras a frame: the keywords follow the camera about to render.
-            WaterKeywords keywords = WaterKeywords.For(_effects, source);
+            WaterKeywords keywords = WaterKeywords.For(_effects, source, depth);
             if (!_keywordsApplied || keywords != _keywords)
             {
                 keywords.ApplyTo(_instance);
                 _keywords = keywords;
                 _keywordsApplied = true;
             }
+            // Where the real world's depth is in the depth buffer, the water tests its depth nearer the camera, so the
+            // real surface it lies on does not hide it; elsewhere (the paper's phone, the Scene view) its own depth.
+            float bias = EnvironmentDepth.TestBias(depth, _instance.GetFloat(ShaderIDs.EdgeSoftness));
+            if (_instance.GetFloat(ShaderIDs.DepthTestBias) != bias) _instance.SetFloat(ShaderIDs.DepthTestBias, bias);
 
             if (type != CameraType.Game) return;
             _gameCameraSource = source;
+            _gameCameraDepth = depth;
             if (_effects.refraction && _sourceReport.Changed((int)source))
                 _sourceReport.Report((int)source, RefractionRules.Describe(source), this, warning: source == RefractionSource.None);
         }

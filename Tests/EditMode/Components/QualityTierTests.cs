@@ -75,6 +75,7 @@ namespace SailingPlus.ARWater.Tests
             {
                 ShaderIDs.KeywordDistortion, ShaderIDs.KeywordRefraction, ShaderIDs.KeywordRefractionFeed,
                 ShaderIDs.KeywordReflectionOff, ShaderIDs.KeywordReflectionPlanar, ShaderIDs.KeywordReflectionAnalytic,
+                ShaderIDs.KeywordDepth,
             }));
             Assert.That(new WaterKeywords(true, true, true, ReflectionMode.Planar).IsEnabled(ShaderIDs.KeywordCaustics), Is.False);
         }
@@ -95,8 +96,11 @@ namespace SailingPlus.ARWater.Tests
             var a = new WaterKeywords(true, false, false, ReflectionMode.Planar);
             var b = new WaterKeywords(true, false, false, ReflectionMode.Planar);
             var c = new WaterKeywords(true, false, false, ReflectionMode.Analytic);
+            var d = new WaterKeywords(true, false, false, ReflectionMode.Planar, depth: true);
             Assert.That(a == b, Is.True);
             Assert.That(a != c, Is.True);
+            Assert.That(a != d, Is.True, "the depth tier is part of the state");
+            Assert.That(a.GetHashCode(), Is.Not.EqualTo(d.GetHashCode()));
         }
     }
 }

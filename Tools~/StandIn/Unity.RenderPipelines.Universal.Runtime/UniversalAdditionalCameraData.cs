@@ -12,6 +12,8 @@ namespace UnityEngine.Rendering.Universal
         public CameraOverrideOption requiresColorOption { get => throw StandInEngine.Missing(); set => throw StandInEngine.Missing(); }
         public CameraOverrideOption requiresDepthOption { get => throw StandInEngine.Missing(); set => throw StandInEngine.Missing(); }
         public bool requiresColorTexture { get => throw StandInEngine.Missing(); set => throw StandInEngine.Missing(); }
+        public bool requiresDepthTexture { get => throw StandInEngine.Missing(); set => throw StandInEngine.Missing(); }
+        public ScriptableRenderer scriptableRenderer => throw StandInEngine.Missing();
         public bool allowXRRendering { get => throw StandInEngine.Missing(); set => throw StandInEngine.Missing(); }
     }
 }

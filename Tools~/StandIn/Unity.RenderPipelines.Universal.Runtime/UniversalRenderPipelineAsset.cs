@@ -6,6 +6,9 @@ namespace UnityEngine.Rendering.Universal
     public class UniversalRenderPipelineAsset : RenderPipelineAsset<UniversalRenderPipeline>
     {
         public bool supportsCameraOpaqueTexture { get => throw StandInEngine.Missing(); set => throw StandInEngine.Missing(); }
+        public bool supportsCameraDepthTexture { get => throw StandInEngine.Missing(); set => throw StandInEngine.Missing(); }
+        public ScriptableRenderer scriptableRenderer => throw StandInEngine.Missing();
+        public ScriptableRenderer GetRenderer(int index) => throw StandInEngine.Missing();
         public ReadOnlySpan<ScriptableRendererData> rendererDataList => throw StandInEngine.Missing();
         public int msaaSampleCount { get => throw StandInEngine.Missing(); set => throw StandInEngine.Missing(); }
         public float renderScale { get => throw StandInEngine.Missing(); set => throw StandInEngine.Missing(); }

@@ -16,5 +16,7 @@ namespace UnityEngine.XR.ARFoundation
         public Material cameraMaterial => throw StandInEngine.Missing();
         public LightEstimation requestedLightEstimation { get => throw StandInEngine.Missing(); set => throw StandInEngine.Missing(); }
         public LightEstimation currentLightEstimation => throw StandInEngine.Missing();
+        public CameraBackgroundRenderingMode requestedBackgroundRenderingMode { get => throw StandInEngine.Missing(); set => throw StandInEngine.Missing(); }
+        public XRCameraBackgroundRenderingMode currentRenderingMode => throw StandInEngine.Missing();
     }
 }

@@ -8,5 +8,6 @@ namespace UnityEngine.XR.ARFoundation
         where TProvider : SubsystemProvider<TSubsystem>
     {
         public TSubsystem subsystem => throw StandInEngine.Missing();
+        public TSubsystemDescriptor descriptor => throw StandInEngine.Missing();
     }
 }

@@ -311,11 +311,61 @@ namespace SailingPlus.ARWater.Tools.Tests.Parity
             return new Expected(new double?[] { g.X, g.Y, g.Z }, 1 + Math.Max(r[16], 1) / 8);
         }
 
+        // Water vertices on the preview's floor and far out, cameras of the preview's poses and one on the vertex;
+        // bias below 0 and above 1 (clamped), 0 (exactly the vertex), the default 0.03, half and all the way.
+        public static ParityCase DepthTestPosition() => new ParityCase("ARWaterDepthTestPosition", ShaderFunction.DepthTestPosition, Tolerance.Float,
+            (from p in Each(R(0, 0, 0), R(0.3f, 0, -0.2f), R(-0.6f, 0, 0.6f), R(12.5f, -0.4f, 30f))
+             from camera in Each(R(0.15f, 1.05f, -1.45f), R(0.02f, 0.36f, -0.8f), R(0.3f, 0, -0.2f))
+             from bias in Each(-0.5f, 0f, 0.03f, 0.5f, 1f, 2f)
+             select R(p[0], p[1], p[2], bias, camera[0], camera[1], camera[2])).ToList(),
+            r =>
+            {
+                var q = ShaderReference.DepthTestPosition(D3.Of(r, 0), D3.Of(r, 4), r[3]);
+                // No bias leaves the vertex exactly where it was: the paper's tier renders bit for bit as before.
+                return new Expected(new double?[] { q.X, q.Y, q.Z }, 1, r[3] <= 0 ? 7 : 0);
+            });
+
+        // Real surfaces in front of, at and behind the water; water eye depths 0 and below the 1e-4 clamp, near and
+        // far; distances 0, along the axis (= eye depth) and off-axis.
+        public static ParityCase Thickness() => new ParityCase("ARWaterThickness", ShaderFunction.Thickness, Tolerance.Float,
+            (from scene in Each(0.1f, 0.9f, 1f, 1.2f, 5f, 20f)
+             from water in Each(0f, 1e-5f, 0.5f, 1f, 3f)
+             from distance in Each(0f, 1f, 1.3f, 4f)
+             select R(scene, water, distance)).ToList(),
+            r => Expected.Of(ShaderReference.Thickness(r[0], r[1], r[2])));
+
+        // Thickness far in front (hidden), across the band, on the surface and behind; distances 0 (the 1e-5 band),
+        // near and far; bias 0 (a hard cut at the surface), the default, wide and the whole distance.
+        public static ParityCase DepthEdge() => new ParityCase("ARWaterDepthEdge", ShaderFunction.DepthEdge, Tolerance.Half,
+            (from thickness in Each(-1f, -0.06f, -0.03f, -0.015f, -1e-4f, 0f, 0.01f, 1f)
+             from distance in Each(0f, 0.5f, 1f, 2f)
+             from bias in Each(0f, 0.03f, 0.1f, 1f)
+             select R(thickness, distance, bias)).ToList(),
+            r => Expected.Of(ShaderReference.DepthEdge(r[0], r[1], r[2])));
+
+        // Thickness in front (0), on the surface, around the scale and very deep; scale negative and 0 (clamped to
+        // 1e-4), below the clamp, the default and wide.
+        public static ParityCase DepthRefraction() => new ParityCase("ARWaterDepthRefraction", ShaderFunction.DepthRefraction, Tolerance.Half,
+            (from thickness in Each(-1f, 0f, 0.01f, 0.05f, 0.2f, 1f, 100f)
+             from scale in Each(-1f, 0f, 1e-5f, 0.05f, 0.5f)
+             select R(thickness, scale)).ToList(),
+            r => Expected.Of(ShaderReference.DepthRefraction(r[0], r[1])));
+
+        // Covers below 0 and above 1 (clamped), none, the default quarter and opaque; thickness in front, 0, shallow,
+        // the default's half-absorption depth, deep; absorption negative (none), none, the default and strong.
+        public static ParityCase AbsorbedCover() => new ParityCase("ARWaterAbsorbedCover", ShaderFunction.AbsorbedCover, Tolerance.Half,
+            (from cover in Each(-0.5f, 0f, 0.25f, 1f, 1.5f)
+             from thickness in Each(-1f, 0f, 0.05f, 0.23f, 1f, 10f)
+             from absorption in Each(-1f, 0f, 3f, 20f)
+             select R(cover, thickness, absorption)).ToList(),
+            r => Expected.Of(ShaderReference.AbsorbedCover(r[0], r[1], r[2])));
+
         public static IEnumerable<ParityCase> All() => new[]
         {
             DecodeFlow(), FlowUVW(), BlendFlowNormals(), NormalTangentToWorld(), ScreenPosition(), ScreenUV(),
             RefractionUV(), ReflectionUV(), FresnelSchlick(), AnalyticBackgroundHit(), BackgroundUV(),
             CausticsRay(), SunMapUV(), CausticsAlpha(), Specular(),
+            DepthTestPosition(), Thickness(), DepthEdge(), DepthRefraction(), AbsorbedCover(),
         };
     }
 }

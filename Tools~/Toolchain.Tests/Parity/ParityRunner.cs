@@ -78,5 +78,10 @@ namespace SailingPlus.ARWater.Tools.Tests.Parity
         SunMapUV = 12,
         CausticsAlpha = 13,
         Specular = 14,
+        DepthTestPosition = 15,
+        Thickness = 16,
+        DepthEdge = 17,
+        DepthRefraction = 18,
+        AbsorbedCover = 19,
     }
 }

@@ -67,6 +67,20 @@ namespace SailingPlus.ARWater.Tools.Tests.Parity
             Assert.That(Count(specular, 1, g => g == 0), Is.GreaterThan(1000), "no glint (light off, below the horizon, behind, strength 0)");
             Assert.That(Count(specular, 1, g => g > 30), Is.GreaterThan(20), "at the peak of a sharp lobe ((512 + 8) / 8 = 65 times the light)");
             Assert.That(Count(specular, 1, g => g > 1e-3 && g < 30), Is.GreaterThan(1000), "on the flanks");
+            var edge = ParityCases.DepthEdge();
+            Assert.That(Count(edge, 0, e => e == 0), Is.GreaterThan(10), "hidden: the real surface beyond the band in front");
+            Assert.That(Count(edge, 0, e => e > 0 && e < 1), Is.GreaterThan(10), "inside the soft edge");
+            Assert.That(Count(edge, 0, e => e == 1), Is.GreaterThan(10), "on the surface or behind it");
+            var cover = ParityCases.AbsorbedCover();
+            Assert.That(cover.Records.Count(r => r[0] >= 0 && r[0] < 1 && r[2] > 0 && r[1] > 0 && cover.Reference(r).Components[0] > Math.Max(r[0], 0) + 0.01),
+                Is.GreaterThan(10), "the cover grows with the thickness");
+            // Degenerate input, which must not give NaN (the comparison rejects a non-finite result).
+            Assert.That(ParityCases.Thickness().Records.Count(r => r[1] == 0 && r[2] == 0), Is.GreaterThan(0), "water eye depth 0 at distance 0");
+            Assert.That(edge.Records.Count(r => r[2] == 0 && r[1] == 0), Is.GreaterThan(0), "bias 0 at distance 0: no band at all");
+            Assert.That(ParityCases.DepthTestPosition().Records.Count(r => r[3] == 0), Is.GreaterThan(0), "bias 0");
+            var refractionScale = ParityCases.DepthRefraction();
+            Assert.That(Count(refractionScale, 0, m => m == 1), Is.GreaterThan(5), "the paper's offset on the surface");
+            Assert.That(Count(refractionScale, 0, m => m > 1.9), Is.GreaterThan(5), "deep water, near twice the offset");
         }
 
         [Test]
@@ -163,6 +177,30 @@ namespace SailingPlus.ARWater.Tools.Tests.Parity
                 double nl = Saturate(D3.Dot(D3.Of(r, 0), D3.Of(r, 8)));
                 return right with { Components = right.Components.Select(c => nl > 0 ? c / nl : c).ToArray() };
             })).SetName("Perturbed Specular: no n.l (light from behind the waves)");
+
+            var pull = ParityCases.DepthTestPosition();
+            yield return new TestCaseData(pull, (Func<float[], Expected>)(r =>
+            {
+                D3 p = D3.Of(r, 0);
+                var q = p + (p - D3.Of(r, 4)) * Saturate(r[3]);
+                return Expected.Of(q.X, q.Y, q.Z);
+            })).SetName("Perturbed DepthTestPosition: pulled away from the camera");
+
+            var thickness = ParityCases.Thickness();
+            yield return new TestCaseData(thickness, (Func<float[], Expected>)(r =>
+                Expected.Of(r[0] - r[1]))).SetName("Perturbed Thickness: eye depths subtracted, not scaled along the view ray");
+
+            var edge = ParityCases.DepthEdge();
+            yield return new TestCaseData(edge, (Func<float[], Expected>)(r =>
+                Expected.Of(Saturate(1 + r[0] / Math.Max(r[2], 1e-5))))).SetName("Perturbed DepthEdge: band not scaled by the distance");
+
+            var refractionScale = ParityCases.DepthRefraction();
+            yield return new TestCaseData(refractionScale, (Func<float[], Expected>)(r =>
+                Expected.Of(1 + Math.Max(r[0], 0) / Math.Max(r[1], 1e-4)))).SetName("Perturbed DepthRefraction: linear in the thickness, unbounded");
+
+            var cover = ParityCases.AbsorbedCover();
+            yield return new TestCaseData(cover, (Func<float[], Expected>)(r =>
+                Expected.Of(Saturate(r[0])))).SetName("Perturbed AbsorbedCover: the paper's constant cover (thickness ignored)");
 
             var caustics = ParityCases.CausticsRay();
             yield return new TestCaseData(caustics, (Func<float[], Expected>)(r =>

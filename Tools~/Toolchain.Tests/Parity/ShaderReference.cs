@@ -126,5 +126,28 @@ namespace SailingPlus.ARWater.Tools.Tests.Parity
             double glint = Math.Pow(Saturate(D3.Dot(normal, half)), e) * (e + 8) / 8 * Saturate(D3.Dot(normal, light)) * Math.Max(strength, 0);
             return color * glint;
         }
+
+        // The depth tier (WaterDepth.hlsl). The vertex pulled towards the camera by the fraction bias (clamped to
+        // [0, 1]) of its distance.
+        public static D3 DepthTestPosition(D3 position, D3 camera, double bias) => position + (camera - position) * Saturate(bias);
+
+        // Signed thickness along the view ray: the eye-depth difference scaled by distance / water eye depth (>= 1e-4).
+        public static double Thickness(double sceneEyeDepth, double waterEyeDepth, double distance) =>
+            (sceneEyeDepth - waterEyeDepth) * distance / Math.Max(waterEyeDepth, 1e-4);
+
+        // The soft edge: saturate(1 + thickness / (bias * distance)), the band at least 1e-5.
+        public static double DepthEdge(double thickness, double distance, double bias) =>
+            Saturate(1 + thickness / Math.Max(bias * distance, 1e-5));
+
+        // Refraction factor: 1 + t / (t + scale) for the thickness t >= 0 behind the water (scale at least 1e-4).
+        public static double DepthRefraction(double thickness, double scale)
+        {
+            double t = Math.Max(thickness, 0);
+            return 1 + t / (t + Math.Max(scale, 1e-4));
+        }
+
+        // Beer-Lambert: 1 - (1 - saturate(cover)) * exp(-max(absorption, 0) * max(thickness, 0)).
+        public static double AbsorbedCover(double cover, double thickness, double absorption) =>
+            1 - (1 - Saturate(cover)) * Math.Exp(-Math.Max(absorption, 0) * Math.Max(thickness, 0));
     }
 }

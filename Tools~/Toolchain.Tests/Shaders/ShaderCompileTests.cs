@@ -35,8 +35,8 @@ namespace SailingPlus.ARWater.Tools.Tests.Shaders
         [Test]
         public void VariantsAreTheCrossProductOfTheKeywordLines()
         {
-            // DESIGN.md: _DISTORTION, _REFRACTION, the reflection enum (3) and the C#-set _REFRACTION_FEED.
-            Assert.That(CompiledShaders.Of(Water).Count, Is.EqualTo(2 * 2 * 3 * 2));
+            // DESIGN.md: _DISTORTION, _REFRACTION, the reflection enum (3) and the C#-set _REFRACTION_FEED and _DEPTH.
+            Assert.That(CompiledShaders.Of(Water).Count, Is.EqualTo(2 * 2 * 3 * 2 * 2));
             Assert.That(CompiledShaders.Of(Caustics).Count, Is.EqualTo(2 * 2));
             Assert.That(CompiledShaders.Of(Background).Count, Is.EqualTo(1));
             Assert.That(CompiledShaders.Of(Water).Any(v => v.Keywords.SequenceEqual(new[] { "_DISTORTION", "_REFRACTION", "_REFLECTION_ANALYTIC", "_REFRACTION_FEED" })));
@@ -44,14 +44,37 @@ namespace SailingPlus.ARWater.Tools.Tests.Shaders
                 "the reflection enum has no off-less variant");
         }
 
+        // DESIGN.md's budget: 5 for the paper's effects (every variant without the depth tier), 6 with it.
         [Test]
-        public void WaterWithEveryEffectOnTakesAtMostFiveSamples()
+        public void WaterWithEveryEffectOnTakesAtMostFiveSamplesAndSixWithTheDepthTier()
         {
             var all = CompiledShaders.Of(Water).Where(v => v.Keywords.Contains("_DISTORTION") && v.Keywords.Contains("_REFRACTION")
                                                           && !v.Keywords.Contains("_REFLECTION_OFF")).ToList();
-            Assert.That(all.Count, Is.EqualTo(4));
-            foreach (var v in all) Assert.That(v.Fragment.Stats.TextureSamples, Is.LessThanOrEqualTo(5), v.ToString());
-            Assert.That(CompiledShaders.Of(Water).Max(v => v.Fragment.Stats.TextureSamples), Is.LessThanOrEqualTo(5));
+            Assert.That(all.Count, Is.EqualTo(8));
+            foreach (var v in all) Assert.That(v.Fragment.Stats.TextureSamples, Is.LessThanOrEqualTo(v.Keywords.Contains("_DEPTH") ? 6 : 5), v.ToString());
+            Assert.That(CompiledShaders.Of(Water).Where(v => !v.Keywords.Contains("_DEPTH")).Max(v => v.Fragment.Stats.TextureSamples), Is.EqualTo(5));
+            Assert.That(CompiledShaders.Of(Water).Where(v => v.Keywords.Contains("_DEPTH")).Max(v => v.Fragment.Stats.TextureSamples), Is.EqualTo(6));
+        }
+
+        // The budget check allows the depth tier its one sample on top of the paper's 5, and nothing more: the same
+        // variants fail when the tier may add none, and a tier keyword of another shader adds nothing here.
+        [Test]
+        public void TheBudgetAllowsExactlyOneMoreSampleWithTheDepthTier()
+        {
+            var water = CompiledShaders.Of(Water);
+            var depth = water.Where(v => v.Keywords.Contains("_DEPTH")).ToList();
+            foreach (var v in depth)
+                Assert.That(ShaderBudgets.Budget(v, ShaderBudgets.FragmentSamples[Water]), Is.EqualTo(6), v.ToString());
+            foreach (var v in water.Except(depth))
+                Assert.That(ShaderBudgets.Budget(v, ShaderBudgets.FragmentSamples[Water]), Is.EqualTo(5), v.ToString());
+            Assert.That(ShaderBudgets.Violations(water), Is.Empty);
+
+            var noTier = new Dictionary<string, IReadOnlyDictionary<string, int>> { [Water] = new Dictionary<string, int> { ["_DEPTH"] = 0 } };
+            var failing = ShaderBudgets.Violations(water, null, noTier);
+            Assert.That(failing, Has.Count.EqualTo(4), string.Join("\n", failing));
+            Assert.That(failing, Has.All.Contain("_DEPTH").And.All.Contain("6 texture samples").And.All.Contain("budget 5"));
+            var otherShader = new Dictionary<string, IReadOnlyDictionary<string, int>> { [Caustics] = new Dictionary<string, int> { ["_DEPTH"] = 1 } };
+            Assert.That(ShaderBudgets.Violations(water, null, otherShader), Has.Count.EqualTo(4));
         }
 
         [Test]
@@ -77,6 +100,7 @@ namespace SailingPlus.ARWater.Tools.Tests.Shaders
         [TestCase("_REFLECTION_ANALYTIC", "_REFLECTION_OFF", 1)]
         [TestCase("_DISTORTION", null, 3)]
         [TestCase("_REFRACTION_FEED", null, 0)]
+        [TestCase("_DEPTH", null, 1)]
         public void TurningAWaterEffectOffRemovesExactlyItsSamples(string keyword, string offKeyword, int samples)
         {
             var water = CompiledShaders.Of(Water);
@@ -97,6 +121,8 @@ namespace SailingPlus.ARWater.Tools.Tests.Shaders
             {
                 var all = water.Single(v => v.Keywords.SequenceEqual(new[] { "_DISTORTION", "_REFRACTION", reflection }));
                 Assert.That(all.Fragment.Stats.TextureSamples, Is.EqualTo(5), all.ToString());
+                Assert.That(water.Single(v => v.Keywords.SequenceEqual(new[] { "_DISTORTION", "_REFRACTION", reflection, "_DEPTH" })).Fragment.Stats.TextureSamples,
+                    Is.EqualTo(6), "the depth tier: URP's depth texture, one sample");
                 Assert.That(CompiledShaders.Swap(water, all, "_REFRACTION", null).Fragment.Stats.TextureSamples, Is.EqualTo(4));
                 Assert.That(CompiledShaders.Swap(water, all, reflection, "_REFLECTION_OFF").Fragment.Stats.TextureSamples, Is.EqualTo(4));
                 Assert.That(CompiledShaders.Swap(water, all, "_DISTORTION", null).Fragment.Stats.TextureSamples, Is.EqualTo(2));
@@ -264,6 +290,7 @@ namespace SailingPlus.ARWater.Tools.Tests.Shaders
             Assert.That(report, Does.Contain("frag-samples").And.Contain("frag-arith"));
             Assert.That(report, Does.Contain("UnityPerMaterial of " + Water + ": identical"));
             Assert.That(report, Does.Contain("texture-sample budgets").And.Contain(": ok"));
+            Assert.That(report, Does.Contain(Water + " <= 5 (+1 with _DEPTH)"));
             Assert.That(CompiledShaders.Run.Variants.All(v => v.Fragment.Stats.Arithmetic > 0 || v.Fragment.Stats.TextureSamples == 0));
         }
     }

@@ -68,14 +68,14 @@ namespace SailingPlus.ARWater.Tools.Tests.Shaders
             foreach (string g in arGlobals) Assert.That(ids, Does.Contain(g));
         }
 
-        // The other globals are URP's, set by the pipeline (the opaque texture, the main light of the glint and the
+        // The other globals are URP's, set by the pipeline (the opaque and depth textures, the main light of the glint and the
         // caustics' tint): the package never sets them, so ShaderIDs.cs has none, and nothing else slips in.
         [Test]
         public void TheOnlyOtherGlobalsAreUrpsOwn()
         {
             var (ids, _) = ReadShaderIds();
             var urp = DeclaredGlobals().Where(g => !g.StartsWith("_ARWater", StringComparison.Ordinal)).ToList();
-            Assert.That(urp, Is.EquivalentTo(new[] { "_CameraOpaqueTexture", "_MainLightPosition", "_MainLightColor" }));
+            Assert.That(urp, Is.EquivalentTo(new[] { "_CameraOpaqueTexture", "_CameraDepthTexture", "_MainLightPosition", "_MainLightColor" }));
             foreach (string g in urp) Assert.That(ids, Does.Not.Contain(g));
         }
 

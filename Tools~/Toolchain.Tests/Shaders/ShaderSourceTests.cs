@@ -160,10 +160,11 @@ namespace SailingPlus.ARWater.Tools.Tests.Shaders
                 Assert.That(featureKeywords, Is.EquivalentTo(expected[shader.FileStem]), shader.Name);
                 Assert.That(drawerKeywords, Is.EquivalentTo(featureKeywords), shader.Name);
             }
-            var feed = ShaderCompiler.LoadPackageShaders().Single(s => s.FileStem == "Water").AllPasses().Single()
-                .KeywordDirectives.Single(d => !d.IsShaderFeature);
-            Assert.That(feed.Directive, Is.EqualTo("multi_compile_local_fragment"));
-            Assert.That(feed.Options, Is.EqualTo(new[] { null, "_REFRACTION_FEED" }));
+            // The keywords C# sets (no drawer): the refraction source and the depth tier, each always built.
+            var setByCSharp = ShaderCompiler.LoadPackageShaders().Single(s => s.FileStem == "Water").AllPasses().Single()
+                .KeywordDirectives.Where(d => !d.IsShaderFeature).ToList();
+            Assert.That(setByCSharp.Select(d => d.Directive), Is.All.EqualTo("multi_compile_local_fragment"));
+            Assert.That(setByCSharp.Select(d => d.Options), Is.EqualTo(new[] { new[] { null, "_REFRACTION_FEED" }, new[] { null, "_DEPTH" } }));
         }
 
         [Test]

@@ -26,11 +26,12 @@ namespace SailingPlus.ARWater.Tools.Tests.Shaders
             foreach (bool refraction in new[] { false, true })
             foreach (bool feed in new[] { false, true })
             foreach (ReflectionMode reflection in Enum.GetValues(typeof(ReflectionMode)))
+            foreach (bool depth in new[] { false, true })
             {
-                var keywords = new WaterKeywords(distortion, refraction, refraction && feed, reflection);
-                // _REFRACTION_FEED is multi_compile: always built, so not in the collection.
+                var keywords = new WaterKeywords(distortion, refraction, refraction && feed, reflection, depth);
+                // _REFRACTION_FEED and _DEPTH are multi_compile: always built, so not in the collection.
                 string set = string.Join(" ", WaterKeywords.All
-                    .Where(k => k != ShaderIDs.KeywordRefractionFeed && keywords.IsEnabled(k))
+                    .Where(k => k != ShaderIDs.KeywordRefractionFeed && k != ShaderIDs.KeywordDepth && keywords.IsEnabled(k))
                     .OrderBy(k => k, StringComparer.Ordinal));
                 Assert.That(water.Variants, Does.Contain(set), $"no variant '{set}' for {keywords.distortion}/{keywords.refraction}/{keywords.reflection}");
             }

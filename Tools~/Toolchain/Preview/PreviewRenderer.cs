@@ -449,6 +449,7 @@ namespace SailingPlus.ARWater.Tools.Preview
                 ["unity_MatrixV"] = M(camera.WorldToCamera),
                 ["unity_MatrixVP"] = M(camera.ViewProjection),
                 ["_ProjectionParams"] = V(camera.ProjectionParams),
+                ["_ZBufferParams"] = V(camera.ZBufferParams),
                 ["_ScreenParams"] = V(camera.ScreenParams),
                 ["_Time"] = V(UnityCamera.TimeParams(_time)),
                 ["_WorldSpaceCameraPos"] = V(camera.Position, 0f),

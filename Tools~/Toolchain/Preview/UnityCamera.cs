@@ -17,7 +17,7 @@ namespace SailingPlus.ARWater.Tools.Preview
     //   Vulkan back end gets there from the flipped projection by its own y flip; the harness (row 0 = clip
     //   y -1 = v 0) does the same with a negative-height viewport (PreviewRenderer.BeginCameraPass). So
     //   screen UV = (clip.xy * (1, _ProjectionParams.x)) / 2w + 0.5, as ARWaterScreenPosition computes it,
-    //   addresses the camera's own render textures (opaque texture, reflection, feed) correctly.
+    //   addresses the camera's own render textures (opaque texture, depth texture, reflection, feed) correctly.
     // - Culling: Unity's front faces are clockwise as the camera sees them. The y flip of the viewport
     //   mirrors the framebuffer, so pipelines wind front faces counter-clockwise in framebuffer terms, and
     //   clockwise under GL.invertCulling (the reflection camera).
@@ -81,6 +81,17 @@ namespace SailingPlus.ARWater.Tools.Preview
         public Matrix4x4 ViewProjection => GpuProjection * WorldToCamera;
 
         public Vector4 ProjectionParams => new Vector4(-1f, Near, Far, 1f / Far);
+
+        // _ZBufferParams under reversed Z (Unity's UNITY_REVERSED_Z): (-1 + far/near, 1, x/far, 1/far), so
+        // LinearEyeDepth(d) = 1 / (z * d + w) gives near at d = 1 and far at d = 0.
+        public Vector4 ZBufferParams
+        {
+            get
+            {
+                float x = -1f + Far / Near;
+                return new Vector4(x, 1f, x / Far, 1f / Far);
+            }
+        }
 
         public Vector4 ScreenParams => new Vector4(PixelWidth, PixelHeight, 1f + 1f / PixelWidth, 1f + 1f / PixelHeight);
 

@@ -5,7 +5,9 @@ using System.Text;
 
 namespace SailingPlus.ARWater.Tools.Shaders
 {
-    // Texture samples per fragment allowed for each shader with every effect on (Tools~/DESIGN.md).
+    // Texture samples per fragment allowed for each shader with every effect on (Tools~/DESIGN.md): the paper's
+    // effects, plus exactly what an optional tier that C# switches on adds (the water's depth tier: URP's depth
+    // texture, one sample). So the water's budget is 5 for the paper's effects and 6 with the depth tier.
     public static class ShaderBudgets
     {
         public static readonly IReadOnlyDictionary<string, int> FragmentSamples = new Dictionary<string, int>
@@ -15,22 +17,50 @@ namespace SailingPlus.ARWater.Tools.Shaders
             ["Sailing+/AR Water/Background Plane"] = 1,
         };
 
-        // One line per variant over its shader's budget, or of a shader with no budget.
-        public static List<string> Violations(IEnumerable<CompiledVariant> variants, IReadOnlyDictionary<string, int> budgets = null)
+        // Per shader: the keywords of optional tiers and the samples each may add to FragmentSamples.
+        public static readonly IReadOnlyDictionary<string, IReadOnlyDictionary<string, int>> TierSamples = new Dictionary<string, IReadOnlyDictionary<string, int>>
+        {
+            ["Sailing+/AR Water/Water"] = new Dictionary<string, int> { ["_DEPTH"] = 1 },   // URP's depth texture
+        };
+
+        // The budget of one variant: its shader's, plus the samples of every optional tier it has on.
+        public static int Budget(CompiledVariant variant, int shaderBudget, IReadOnlyDictionary<string, IReadOnlyDictionary<string, int>> tiers = null)
+        {
+            tiers ??= TierSamples;
+            int budget = shaderBudget;
+            if (tiers.TryGetValue(variant.ShaderName, out var extra))
+                foreach (string keyword in variant.Keywords)
+                    if (extra.TryGetValue(keyword, out int samples)) budget += samples;
+            return budget;
+        }
+
+        // One line per variant over its budget, or of a shader with no budget.
+        public static List<string> Violations(IEnumerable<CompiledVariant> variants, IReadOnlyDictionary<string, int> budgets = null,
+            IReadOnlyDictionary<string, IReadOnlyDictionary<string, int>> tiers = null)
         {
             budgets ??= FragmentSamples;
             var violations = new List<string>();
             foreach (var v in variants)
             {
-                if (!budgets.TryGetValue(v.ShaderName, out int budget))
+                if (!budgets.TryGetValue(v.ShaderName, out int shaderBudget))
                 {
                     violations.Add($"{v}: shader '{v.ShaderName}' has no texture-sample budget");
                     continue;
                 }
+                int budget = Budget(v, shaderBudget, tiers);
                 int samples = v.Fragment.Stats.TextureSamples;
                 if (samples > budget) violations.Add($"{v}: {samples} texture samples per fragment, budget {budget}");
             }
             return violations;
+        }
+
+        // "Water <= 5 (+1 with _DEPTH)" for the report.
+        public static string Describe(string shader, int budget)
+        {
+            string text = $"{shader} <= {budget}";
+            if (TierSamples.TryGetValue(shader, out var extra) && extra.Count > 0)
+                text += " (" + string.Join(", ", extra.Select(kv => $"+{kv.Value} with {kv.Key}")) + ")";
+            return text;
         }
     }
 
@@ -108,7 +138,7 @@ namespace SailingPlus.ARWater.Tools.Shaders
             }
             var budget = ShaderBudgets.Violations(variants);
             sb.AppendLine(budget.Count == 0
-                ? "texture-sample budgets: " + string.Join(", ", ShaderBudgets.FragmentSamples.Select(kv => $"{kv.Key} <= {kv.Value}")) + ": ok"
+                ? "texture-sample budgets: " + string.Join(", ", ShaderBudgets.FragmentSamples.Select(kv => ShaderBudgets.Describe(kv.Key, kv.Value))) + ": ok"
                 : "texture-sample budgets exceeded:\n  " + string.Join("\n  ", budget));
             return sb.ToString();
         }

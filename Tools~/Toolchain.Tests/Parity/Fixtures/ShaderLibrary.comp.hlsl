@@ -9,6 +9,7 @@
 #include "Packages/com.sailingplus.arwater/ShaderLibrary/AnalyticBackground.hlsl"
 #include "Packages/com.sailingplus.arwater/ShaderLibrary/Caustics.hlsl"
 #include "Packages/com.sailingplus.arwater/ShaderLibrary/Specular.hlsl"
+#include "Packages/com.sailingplus.arwater/ShaderLibrary/WaterDepth.hlsl"
 
 cbuffer Parity : register(b0)
 {
@@ -45,6 +46,11 @@ void main(uint3 id : SV_DispatchThreadID)
         case 12: r.xy = ARWaterSunMapUV(a.xyz, b.x, b.y); break;
         case 13: r.x = ARWaterCausticsAlpha(a.xyz); break;
         case 14: r.xyz = ARWaterSpecular(a.xyz, b.xyz, c.xyz, d.xyz, e.x, e.y); break;
+        case 15: r.xyz = ARWaterDepthTestPosition(a.xyz, b.xyz, a.w); break;
+        case 16: r.x = ARWaterThickness(a.x, a.y, a.z); break;
+        case 17: r.x = ARWaterDepthEdge(a.x, a.y, a.z); break;
+        case 18: r.x = ARWaterDepthRefraction(a.x, a.y); break;
+        case 19: r.x = ARWaterAbsorbedCover(a.x, a.y, a.z); break;
     }
     _Out[id.x] = r;
 }

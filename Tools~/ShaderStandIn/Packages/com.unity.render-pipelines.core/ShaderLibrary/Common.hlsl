@@ -17,4 +17,11 @@
 #define real3 half3
 #define real4 half4
 
+// Raw device depth to eye depth (view-space distance along the camera's forward axis), with _ZBufferParams:
+// (1 - far/near, far/near, x/far, y/far), or reversed Z (-1 + far/near, 1, x/far, 1/far).
+float LinearEyeDepth(float depth, float4 zBufferParam)
+{
+    return 1.0 / (zBufferParam.z * depth + zBufferParam.w);
+}
+
 #endif // UNITY_COMMON_INCLUDED

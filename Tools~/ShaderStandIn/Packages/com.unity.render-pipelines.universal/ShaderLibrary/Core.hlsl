@@ -8,6 +8,7 @@
 #include "Packages/com.unity.render-pipelines.universal/ShaderLibrary/Input.hlsl"
 
 #define TEXTURE2D_X(textureName) TEXTURE2D(textureName)
+#define TEXTURE2D_X_FLOAT(textureName) TEXTURE2D(textureName)
 #define SAMPLE_TEXTURE2D_X(textureName, samplerName, coord2) SAMPLE_TEXTURE2D(textureName, samplerName, coord2)
 
 struct VertexPositionInputs

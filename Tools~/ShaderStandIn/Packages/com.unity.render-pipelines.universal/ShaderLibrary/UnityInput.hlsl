@@ -16,6 +16,7 @@ CBUFFER_START(UnityPerCamera)
 float4x4 unity_MatrixV;
 float4x4 unity_MatrixVP;
 float4 _ProjectionParams;
+float4 _ZBufferParams;
 float4 _ScreenParams;
 float4 _Time;
 float3 _WorldSpaceCameraPos;

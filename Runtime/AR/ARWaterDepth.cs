@@ -1,0 +1,133 @@
+using UnityEngine;
+using UnityEngine.Rendering.Universal;
+using UnityEngine.XR.ARFoundation;
+using UnityEngine.XR.ARSubsystems;
+
+namespace SailingPlus.ARWater.AR
+{
+    // The optional depth tier's switch, on the AR camera next to its AROcclusionManager. Every frame it reads whether
+    // the real world's depth reaches this camera's depth buffer (AR Foundation's occlusion: the camera background
+    // writes it) and URP's depth texture, and publishes the level (EnvironmentDepth) that the water and the caustics
+    // read before the camera renders (WaterDepthRules has the decision and the sources). On a phone without depth it
+    // publishes None and says so once, as information (WaterDepthReporting): the water then renders as the paper's.
+    //
+    // No managed allocation per frame: it reads properties and compares references; the renderer's settings are
+    // looked up again only when the camera's renderer or the pipeline asset changes.
+    [DisallowMultipleComponent]
+    [RequireComponent(typeof(Camera))]
+    [AddComponentMenu("Sailing+/AR Water/AR Water Depth")]
+    public sealed partial class ARWaterDepth : MonoBehaviour
+    {
+        public WaterDepthProblems problems => _problems;
+
+        // What this camera renders with this frame.
+        public EnvironmentDepthLevel level => _level;
+
+        // The AROcclusionManager in use (the assigned one, else this GameObject's).
+        public AROcclusionManager boundOcclusionManager => _manager;
+
+        Camera _camera;
+        AROcclusionManager _manager;
+        ARCameraBackground _background;
+        UniversalAdditionalCameraData _cameraData;
+        bool _hasCameraData;
+
+        UniversalRenderPipelineAsset _pipeline;
+        ScriptableRenderer _renderer;
+        UniversalRendererData _rendererData;
+        bool _rendererResolved;
+
+        WaterDepthProblems _problems;
+        EnvironmentDepthLevel _level;
+        ProblemReport _report;
+        WaterDepthReporting _reporting;
+
+        void OnEnable()
+        {
+            _camera = GetComponent<Camera>();
+            _background = GetComponent<ARCameraBackground>();
+            _hasCameraData = TryGetComponent(out _cameraData);
+            Bind();
+        }
+
+        void OnDisable()
+        {
+            EnvironmentDepth.Withdraw(this);
+            _level = EnvironmentDepthLevel.None;
+            _manager = null;
+            _pipeline = null;
+            _renderer = null;
+            _rendererData = null;
+            _rendererResolved = false;
+            _report.Reset();
+            _reporting.Reset();
+        }
+
+        void Bind() => _manager = _occlusionManager != null ? _occlusionManager : GetComponent<AROcclusionManager>();
+
+        // After every Update (AROcclusionManager and ARCameraBackground update there), before any camera renders.
+        void LateUpdate()
+        {
+            WaterDepthInputs inputs = ReadInputs();
+            _problems = WaterDepthRules.Check(inputs);
+            _level = WaterDepthRules.Level(_problems);
+            EnvironmentDepth.Publish(this, _camera, _level);
+
+            // Once per change, after the session's start (WaterDepthReporting): a phone without depth logs one line.
+            if (_reporting.Next(_problems, inputs.sessionState, out WaterDepthProblems report))
+                _report.Report((int)report, WaterDepthRules.Describe(report), this, WaterDepthRules.IsWarning(report));
+        }
+
+        WaterDepthInputs ReadInputs()
+        {
+            var s = new WaterDepthInputs { sessionState = ARSession.state };
+            AROcclusionManager manager = _manager;
+            s.hasOcclusionManager = manager != null;
+            if (s.hasOcclusionManager)
+            {
+                s.occlusionManagerEnabled = manager.isActiveAndEnabled;
+                s.requestedMode = manager.requestedEnvironmentDepthMode;
+                s.currentMode = manager.currentEnvironmentDepthMode;
+                XROcclusionSubsystemDescriptor descriptor = manager.descriptor;
+                s.support = descriptor != null ? descriptor.environmentDepthImageSupported : Supported.Unknown;
+                s.preference = manager.currentOcclusionPreferenceMode;
+            }
+            s.backgroundRendering = _background != null && _background.isActiveAndEnabled && _background.backgroundRenderingEnabled;
+            s.renderingMode = _background != null ? _background.currentRenderingMode : XRCameraBackgroundRenderingMode.None;
+
+            UniversalRenderPipelineAsset pipeline = UniversalRenderPipeline.asset;
+            s.depthTexture = CameraOverride.Resolve(_hasCameraData,
+                _hasCameraData ? _cameraData.requiresDepthOption : CameraOverrideOption.UsePipelineSettings,
+                pipeline != null && pipeline.supportsCameraDepthTexture);
+            ResolveRenderer(pipeline);
+            s.rendererKnown = _rendererData != null;
+            if (s.rendererKnown)
+            {
+                s.copyDepthMode = _rendererData.copyDepthMode;
+                s.depthPrimingMode = _rendererData.depthPrimingMode;
+            }
+            s.msaa = pipeline != null && pipeline.msaaSampleCount > 1 && _camera.allowMSAA;
+            return s;
+        }
+
+        // The renderer data of the renderer URP uses for this camera: the asset's list entry whose renderer is the
+        // camera's (UniversalAdditionalCameraData.scriptableRenderer, or the asset's default without camera data).
+        void ResolveRenderer(UniversalRenderPipelineAsset pipeline)
+        {
+            ScriptableRenderer renderer = pipeline == null ? null : _hasCameraData ? _cameraData.scriptableRenderer : pipeline.scriptableRenderer;
+            if (_rendererResolved && pipeline == _pipeline && ReferenceEquals(renderer, _renderer)) return;
+            _pipeline = pipeline;
+            _renderer = renderer;
+            _rendererData = null;
+            _rendererResolved = true;
+            if (pipeline == null || renderer == null) return;
+            int count = pipeline.rendererDataList.Length;
+            for (int i = 0; i < count; i++)
+            {
+                if (!ReferenceEquals(pipeline.GetRenderer(i), renderer)) continue;
+                _rendererData = pipeline.rendererDataList[i] as UniversalRendererData;
+                return;
+            }
+        }
+    }
+}

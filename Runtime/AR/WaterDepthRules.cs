@@ -1,0 +1,223 @@
+using System;
+using System.Text;
+using UnityEngine.Rendering.Universal;
+using UnityEngine.XR.ARFoundation;
+using UnityEngine.XR.ARSubsystems;
+
+namespace SailingPlus.ARWater.AR
+{
+    // Why a camera renders with less of the real world's depth than the depth tier needs (Tools~/DESIGN.md, "Depth
+    // tier"). The first group keeps the depth out of the depth buffer (level None: the water renders as the paper's);
+    // the second keeps it out of URP's depth texture (level DepthBuffer: real objects still hide the water).
+    [Flags]
+    public enum WaterDepthProblems
+    {
+        None = 0,
+        // No AROcclusionManager on this camera (or assigned): nobody asks AR Foundation for depth.
+        NoOcclusionManager = 1 << 0,
+        // The AROcclusionManager is disabled.
+        OcclusionManagerDisabled = 1 << 1,
+        // Its Environment Depth Mode is Disabled.
+        NotRequested = 1 << 2,
+        // This device has no depth (its occlusion descriptor says Unsupported, or it has no AR at all).
+        Unsupported = 1 << 3,
+        // Not known yet: ARCore tells only once its session runs.
+        SupportUnknown = 1 << 4,
+        // Supported and requested, but no depth is produced (yet): currentEnvironmentDepthMode is Disabled.
+        NotRunning = 1 << 5,
+        // Its Occlusion Preference Mode is No Occlusion: the background pass then writes no depth.
+        NoOcclusionPreferred = 1 << 6,
+        // No ARCameraBackground drawing (none, disabled, or no camera frame yet): nothing writes the depth.
+        NoCameraBackground = 1 << 7,
+
+        // The background renders after the opaques: URP has copied its depth texture by then.
+        BackgroundAfterOpaques = 1 << 8,
+        // URP's Depth Texture is off for this camera.
+        DepthTextureOff = 1 << 9,
+        // The camera's renderer is not a Universal Renderer whose settings can be read.
+        UnknownRenderer = 1 << 10,
+        // The renderer's Depth Texture Mode is After Transparents: the copy comes after the water has drawn.
+        DepthCopyAfterTransparents = 1 << 11,
+        // Force Prepass or forced depth priming: the depth texture comes from a prepass of the virtual objects only.
+        DepthPrepass = 1 << 12,
+        // MSAA: URP cannot copy multisampled depth on OpenGL ES (ARCore 6.0's API) and renders a prepass instead.
+        Msaa = 1 << 13,
+
+        // No real-world depth in the depth buffer.
+        NoDepth = NoOcclusionManager | OcclusionManagerDisabled | NotRequested | Unsupported | SupportUnknown | NotRunning
+                  | NoOcclusionPreferred | NoCameraBackground,
+        // Depth in the buffer, not in URP's depth texture.
+        NoDepthTexture = BackgroundAfterOpaques | DepthTextureOff | UnknownRenderer | DepthCopyAfterTransparents | DepthPrepass | Msaa,
+        // States of the device or of the session's start, not of the project's setup: told, not warned about.
+        Informational = Unsupported | SupportUnknown | NotRunning | NoCameraBackground | OcclusionManagerDisabled,
+        // What a session that is still starting shows on every phone: not told until WaterDepthReporting judges it.
+        Transient = SupportUnknown | NotRunning | NoCameraBackground,
+    }
+
+    // What ARWaterDepth reads each frame, as plain values.
+    public struct WaterDepthInputs
+    {
+        public ARSessionState sessionState;
+        public bool hasOcclusionManager;
+        public bool occlusionManagerEnabled;
+        public EnvironmentDepthMode requestedMode;
+        public EnvironmentDepthMode currentMode;
+        // descriptor.environmentDepthImageSupported, Unknown without a descriptor.
+        public Supported support;
+        public OcclusionPreferenceMode preference;
+        // An enabled ARCameraBackground with backgroundRenderingEnabled, and its currentRenderingMode.
+        public bool backgroundRendering;
+        public XRCameraBackgroundRenderingMode renderingMode;
+        // URP's Depth Texture for this camera (CameraOverride.Resolve of requiresDepthOption and the asset's setting).
+        public bool depthTexture;
+        // The camera's renderer, when it is a Universal Renderer.
+        public bool rendererKnown;
+        public CopyDepthMode copyDepthMode;
+        public DepthPrimingMode depthPrimingMode;
+        // The camera renders with MSAA (Camera.allowMSAA and the asset's sample count above 1).
+        public bool msaa;
+    }
+
+    // The depth tier's decision (ARWaterDepth), a pure function: tested headless.
+    //
+    // What AR Foundation 6.0 does (AROcclusionManager, ARCameraBackground, ARBackgroundRendererFeature 6.0.8; ARCore
+    // XR Plugin 6.0.7's ARCoreBackground.shader): with an AROcclusionManager on the AR camera, the background material
+    // gets the environment depth texture and the keyword ARCORE_ENVIRONMENT_DEPTH_ENABLED (unless the occlusion
+    // preference is No Occlusion). Rendering before the opaques (ARCore's choice for Any, its default), the background
+    // pass draws the camera image with ZWrite On, ZTest Always and writes the real world's depth as the fragment's
+    // depth, into the camera's depth attachment (URP 17's render graph: SetRenderAttachmentDepth of
+    // activeDepthTexture). Virtual content, the transparent water included, is then depth-tested against the real
+    // world: occlusion. URP 17 (UniversalRendererRenderGraph.CalculateDepthCopySchedule) copies that attachment into
+    // _CameraDepthTexture after the opaques when the renderer's Depth Texture Mode is After Opaques, so the water,
+    // drawn after, reads the real surface behind it; After Transparents copies after the water, Force Prepass (or a
+    // prepass forced by MSAA on OpenGL ES, by depth priming) renders the texture from the virtual objects alone.
+    // Rendering after the opaques, the background pass needs the depth texture as input (ConfigureInput(Depth)), so
+    // URP copies before it and the texture has no real-world depth. Only a phone can confirm the result.
+    public static class WaterDepthRules
+    {
+        public static WaterDepthProblems Check(WaterDepthInputs s)
+        {
+            var problems = WaterDepthProblems.None;
+            if (!s.hasOcclusionManager) problems |= WaterDepthProblems.NoOcclusionManager;
+            else if (!s.occlusionManagerEnabled) problems |= WaterDepthProblems.OcclusionManagerDisabled;
+            else if (s.requestedMode == EnvironmentDepthMode.Disabled) problems |= WaterDepthProblems.NotRequested;
+            else if (s.sessionState == ARSessionState.Unsupported || s.support == Supported.Unsupported) problems |= WaterDepthProblems.Unsupported;
+            else if (s.support != Supported.Supported) problems |= WaterDepthProblems.SupportUnknown;
+            else if (s.currentMode == EnvironmentDepthMode.Disabled) problems |= WaterDepthProblems.NotRunning;
+            else if (s.preference == OcclusionPreferenceMode.NoOcclusion) problems |= WaterDepthProblems.NoOcclusionPreferred;
+            if (!s.backgroundRendering || s.renderingMode == XRCameraBackgroundRenderingMode.None) problems |= WaterDepthProblems.NoCameraBackground;
+
+            if (s.renderingMode == XRCameraBackgroundRenderingMode.AfterOpaques) problems |= WaterDepthProblems.BackgroundAfterOpaques;
+            if (!s.depthTexture) problems |= WaterDepthProblems.DepthTextureOff;
+            if (!s.rendererKnown) problems |= WaterDepthProblems.UnknownRenderer;
+            else
+            {
+                if (s.copyDepthMode == CopyDepthMode.AfterTransparents) problems |= WaterDepthProblems.DepthCopyAfterTransparents;
+                if (s.copyDepthMode == CopyDepthMode.ForcePrepass || s.depthPrimingMode == DepthPrimingMode.Forced) problems |= WaterDepthProblems.DepthPrepass;
+            }
+            if (s.msaa) problems |= WaterDepthProblems.Msaa;
+            return problems;
+        }
+
+        public static EnvironmentDepthLevel Level(WaterDepthProblems problems)
+        {
+            if ((problems & WaterDepthProblems.NoDepth) != 0) return EnvironmentDepthLevel.None;
+            if ((problems & WaterDepthProblems.NoDepthTexture) != 0) return EnvironmentDepthLevel.DepthBuffer;
+            return EnvironmentDepthLevel.DepthTexture;
+        }
+
+        // Whether to warn (a setup to fix) or only inform (the device, the session starting) about these problems.
+        // The texture problems only matter, and are only warned about, where there is depth at all.
+        public static bool IsWarning(WaterDepthProblems problems)
+        {
+            if ((problems & WaterDepthProblems.NoDepth & ~WaterDepthProblems.Informational) != 0) return true;
+            return Level(problems) == EnvironmentDepthLevel.DepthBuffer;
+        }
+
+        // The problems worth telling, the first missing piece in order: the occlusion manager and the device's depth;
+        // then the camera background that writes it; then the depth texture's setup, which cannot matter without depth.
+        public static WaterDepthProblems Relevant(WaterDepthProblems problems)
+        {
+            const WaterDepthProblems occlusion = WaterDepthProblems.NoDepth & ~WaterDepthProblems.NoCameraBackground;
+            if ((problems & occlusion) != 0) return problems & occlusion;
+            if ((problems & WaterDepthProblems.NoCameraBackground) != 0) return WaterDepthProblems.NoCameraBackground;
+            return problems;
+        }
+
+        public static string Describe(WaterDepthProblems problems)
+        {
+            problems = Relevant(problems);
+            if (problems == WaterDepthProblems.None)
+                return "The real world's depth is in URP's depth texture: the water's refraction and colour follow its depth, and it fades where real objects rise through it.";
+            var text = new StringBuilder();
+            Append(text, problems, WaterDepthProblems.NoOcclusionManager,
+                "No AROcclusionManager on the AR camera: no depth is requested. Add one (Environment Depth Mode Fastest or Medium, Occlusion Preference Mode Prefer Environment Occlusion); the water works without it, as the paper's.");
+            Append(text, problems, WaterDepthProblems.OcclusionManagerDisabled,
+                "The AROcclusionManager is disabled: the water renders without depth, as the paper's.");
+            Append(text, problems, WaterDepthProblems.NotRequested,
+                "The AROcclusionManager's Environment Depth Mode is Disabled: set Fastest or Medium to use the phone's depth.");
+            Append(text, problems, WaterDepthProblems.Unsupported,
+                "This device has no depth: the water works without it (as the paper's).");
+            Append(text, problems, WaterDepthProblems.SupportUnknown,
+                "Whether this device has depth is not known yet (ARCore tells once its session runs): the water renders without it until then.");
+            Append(text, problems, WaterDepthProblems.NotRunning,
+                "Depth is requested but not produced yet: the water renders without it until it is.");
+            Append(text, problems, WaterDepthProblems.NoOcclusionPreferred,
+                "The AROcclusionManager's Occlusion Preference Mode is No Occlusion: the camera background writes no depth. Choose Prefer Environment Occlusion.");
+            Append(text, problems, WaterDepthProblems.NoCameraBackground,
+                "The AR camera background is not drawing (no ARCameraBackground, disabled, or no camera frame yet): nothing writes the real world's depth.");
+            Append(text, problems, WaterDepthProblems.BackgroundAfterOpaques,
+                "The camera background renders after the opaques, after URP copied its depth texture: real objects hide the water, but its depth tier is off. Set the ARCameraManager's Render Mode to Before Opaques (or Any).");
+            Append(text, problems, WaterDepthProblems.DepthTextureOff,
+                "URP's Depth Texture is off for the AR camera: real objects hide the water, but its depth tier is off. Turn on Depth Texture (URP asset, or the camera's Rendering settings).");
+            Append(text, problems, WaterDepthProblems.UnknownRenderer,
+                "The AR camera's renderer is not a Universal Renderer: whether its depth texture holds the real world's depth is unknown, so the depth tier is off.");
+            Append(text, problems, WaterDepthProblems.DepthCopyAfterTransparents,
+                "The AR camera's renderer copies depth After Transparents, after the water has drawn: set its Depth Texture Mode to After Opaques for the depth tier.");
+            Append(text, problems, WaterDepthProblems.DepthPrepass,
+                "The AR camera's renderer fills its depth texture from a depth prepass (Depth Texture Mode Force Prepass, or Depth Priming Forced), which has only the virtual objects: use After Opaques and no forced depth priming for the depth tier.");
+            Append(text, problems, WaterDepthProblems.Msaa,
+                "MSAA is on: URP cannot copy multisampled depth on OpenGL ES and renders a depth prepass of the virtual objects instead, so the depth tier is off. Turn MSAA off for AR.");
+            return text.ToString();
+        }
+
+        static void Append(StringBuilder text, WaterDepthProblems problems, WaterDepthProblems flag, string line)
+        {
+            if ((problems & flag) == 0) return;
+            if (text.Length > 0) text.Append('\n');
+            text.Append(line);
+        }
+    }
+
+    // When ARWaterDepth tells its state: once per change of the relevant problems (WaterDepthRules.Relevant), and not
+    // while the session is still starting with transient problems only (support not known yet, depth not produced yet,
+    // no camera frame yet), which every phone shows for its first frames. So a phone without depth tells one line,
+    // "no depth", not "not known yet" first; one with depth tells that its depth is in use. A transient problem that
+    // lasts FramesBeforeJudging frames of tracking is told as it is. A plain value: no allocation.
+    public struct WaterDepthReporting
+    {
+        // Frames of SessionTracking before a transient problem counts (ARCore reports depth support once its session
+        // runs, and the first depth image a few frames later).
+        public const int FramesBeforeJudging = 30;
+
+        int _trackingFrames;
+        WaterDepthProblems _reported;
+        bool _hasReported;
+
+        // Call once a frame. True when `report` (the relevant problems) should be told now.
+        public bool Next(WaterDepthProblems problems, ARSessionState state, out WaterDepthProblems report)
+        {
+            if (state == ARSessionState.SessionTracking && _trackingFrames < FramesBeforeJudging) _trackingFrames++;
+            report = WaterDepthRules.Relevant(problems);
+            bool starting = _trackingFrames < FramesBeforeJudging && state != ARSessionState.Unsupported;
+            if (starting && (report & WaterDepthProblems.Transient) != 0) return false;
+            if (_hasReported && report == _reported) return false;
+            _reported = report;
+            _hasReported = true;
+            return true;
+        }
+
+        // Forget what was told (the component was disabled): the next state is told again.
+        public void Reset() => this = default;
+    }
+}

@@ -1,0 +1,16 @@
+namespace SailingPlus.ARWater
+{
+    // How much of the real world's depth a camera renders with (Tools~/DESIGN.md, "Depth tier").
+    public enum EnvironmentDepthLevel
+    {
+        // No real-world depth, as on the paper's phone: the water renders exactly as without the depth tier.
+        None = 0,
+        // AR Foundation's background pass writes the real world's depth into the camera's depth buffer, so real
+        // objects in front of the water hide it, but URP's depth texture does not hold that depth: the water only
+        // pulls its depth test towards the camera, so the real surface it lies on does not hide it.
+        DepthBuffer = 1,
+        // URP's depth texture holds it too: the depth tier (_DEPTH) scales refraction and absorption by the water's
+        // thickness and fades the water where a real object rises through it.
+        DepthTexture = 2,
+    }
+}

@@ -1,0 +1,60 @@
+#ifndef SAILINGPLUS_ARWATER_WATER_DEPTH_INCLUDED
+#define SAILINGPLUS_ARWATER_WATER_DEPTH_INCLUDED
+
+// The optional depth tier (Tools~/DESIGN.md, "Depth tier"): what the water does with the real world's depth where
+// the phone has one. The paper has none (Discussion: "the angle of refraction could be estimated by the depth
+// texture ...", "every object is distorted the same amount"; Figure 1: deeper parts are less visible because the
+// water absorbs the light). With an AROcclusionManager, AR Foundation's background pass writes the environment depth
+// into the camera's depth buffer before the opaques, so URP's depth texture (copied after the opaques) holds the
+// real surface behind each water fragment. Pure functions: the pass reads the depth texture and the camera.
+//
+// In AR the water lies on the real surface it was placed on, so that surface is about as far as the water itself
+// (its depth is noisy by a few centimetres). The water therefore tests its depth against a surface pulled towards
+// the camera by the fraction `bias` of its distance (ARWaterDepthTestPosition): the surface it lies on never hides
+// it, real objects rising through it hide it only beyond that band, and inside the band it fades
+// (ARWaterDepthEdge) instead of being cut, which is the soft edge where an object pierces the surface.
+
+// A water vertex moved towards the camera by the fraction `bias` (in [0, 1]) of its distance: the same screen
+// position, the eye depth times (1 - bias). A constant fraction keeps the pulled quad planar in screen space, so
+// every fragment tests exactly at (1 - bias) of its own eye depth. bias 0 returns positionWS unchanged.
+float3 ARWaterDepthTestPosition(float3 positionWS, float3 cameraPositionWS, float bias)
+{
+    return positionWS + (cameraPositionWS - positionWS) * saturate(bias);
+}
+
+// The signed water thickness along the view ray: how far behind the water fragment (eye depth waterEyeDepth, at
+// viewDistance from the camera) the real surface lies (eye depth sceneEyeDepth, URP's LinearEyeDepth of the depth
+// texture there). Eye depths scale along one ray by viewDistance / waterEyeDepth. Negative: the surface is in
+// front of the water (an object rising through it, within the depth-test band).
+float ARWaterThickness(float sceneEyeDepth, float waterEyeDepth, float viewDistance)
+{
+    return (sceneEyeDepth - waterEyeDepth) * viewDistance / max(waterEyeDepth, 1e-4);
+}
+
+// The soft edge: 1 where the real surface lies behind the water or on it, falling to 0 where it lies the band
+// bias * viewDistance in front of it, which is where the pulled depth test hides the water, so the water has faded
+// out before the test cuts it. The pass multiplies its whole premultiplied output (and its refraction) by it.
+half ARWaterDepthEdge(float thickness, float viewDistance, float bias)
+{
+    return half(saturate(1.0 + thickness / max(bias * viewDistance, 1e-5)));
+}
+
+// Refraction offset factor from the thickness behind the water: 1 (the paper's offset) at the surface the water
+// lies on, 1.5 at `scale` metres of water, approaching 2 for deep water (bounded, since a screen-space offset
+// that grew with depth would sample far across the screen). Thickness in front of the water counts as 0.
+half ARWaterDepthRefraction(float thickness, half scale)
+{
+    float t = max(thickness, 0.0);
+    return half(1.0 + t / (t + max(float(scale), 1e-4)));
+}
+
+// Beer-Lambert absorption: how much of the tint covers what is seen through `thickness` metres of water, from the
+// material's cover at the surface (the paper's _WaterColor.a): 1 - (1 - cover) * exp(-absorption * thickness).
+// Thickness in front of the water counts as 0; a negative absorption as 0.
+half ARWaterAbsorbedCover(half cover, float thickness, half absorption)
+{
+    float transmitted = exp(-max(float(absorption), 0.0) * max(thickness, 0.0));
+    return half(1.0 - (1.0 - saturate(float(cover))) * transmitted);
+}
+
+#endif // SAILINGPLUS_ARWATER_WATER_DEPTH_INCLUDED

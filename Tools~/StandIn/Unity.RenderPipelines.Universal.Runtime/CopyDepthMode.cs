@@ -1,0 +1,9 @@
+namespace UnityEngine.Rendering.Universal
+{
+    public enum CopyDepthMode
+    {
+        AfterOpaques,
+        AfterTransparents,
+        ForcePrepass,
+    }
+}

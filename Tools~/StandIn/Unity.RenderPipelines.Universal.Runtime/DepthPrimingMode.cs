@@ -1,0 +1,9 @@
+namespace UnityEngine.Rendering.Universal
+{
+    public enum DepthPrimingMode
+    {
+        Disabled,
+        Auto,
+        Forced,
+    }
+}

@@ -1,0 +1,9 @@
+namespace UnityEngine.XR.ARFoundation
+{
+    public enum CameraBackgroundRenderingMode : byte
+    {
+        Any,
+        BeforeOpaques,
+        AfterOpaques,
+    }
+}

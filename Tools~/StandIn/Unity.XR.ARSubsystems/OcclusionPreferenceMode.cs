@@ -1,0 +1,9 @@
+namespace UnityEngine.XR.ARSubsystems
+{
+    public enum OcclusionPreferenceMode
+    {
+        PreferEnvironmentOcclusion = 0,
+        PreferHumanOcclusion = 1,
+        NoOcclusion = 2,
+    }
+}

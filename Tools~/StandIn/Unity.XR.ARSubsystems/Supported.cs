@@ -1,0 +1,9 @@
+namespace UnityEngine.XR.ARSubsystems
+{
+    public enum Supported
+    {
+        Unknown,
+        Unsupported,
+        Supported,
+    }
+}
