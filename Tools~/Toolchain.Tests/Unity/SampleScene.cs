@@ -17,6 +17,7 @@ namespace SailingPlus.ARWater.Tools.Tests.Unity
             public static string BackgroundPlane => AssetGuids.Of("Runtime/AR/BackgroundPlane.cs");
             public static string ARCameraFeed => AssetGuids.Of("Runtime/AR/ARCameraFeed.cs");
             public static string ARLightEstimation => AssetGuids.Of("Runtime/AR/ARLightEstimation.cs");
+            public static string ARWaterDepth => AssetGuids.Of("Runtime/AR/ARWaterDepth.cs");
             public static string TapToPlace => AssetGuids.Of("Samples~/ARWaterDemo/Scripts/TapToPlace.cs");
             public static string PinchToResize => AssetGuids.Of("Samples~/ARWaterDemo/Scripts/PinchToResize.cs");
             public static string FrameTimeOverlay => AssetGuids.Of("Samples~/ARWaterDemo/Scripts/FrameTimeOverlay.cs");
@@ -26,6 +27,7 @@ namespace SailingPlus.ARWater.Tools.Tests.Unity
             public static string XROrigin => AssetGuids.Unity("Unity.XR.CoreUtils.XROrigin");
             public static string ARCameraManager => AssetGuids.Unity("UnityEngine.XR.ARFoundation.ARCameraManager");
             public static string ARCameraBackground => AssetGuids.Unity("UnityEngine.XR.ARFoundation.ARCameraBackground");
+            public static string AROcclusionManager => AssetGuids.Unity("UnityEngine.XR.ARFoundation.AROcclusionManager");
             public static string ARPlaneManager => AssetGuids.Unity("UnityEngine.XR.ARFoundation.ARPlaneManager");
             public static string ARRaycastManager => AssetGuids.Unity("UnityEngine.XR.ARFoundation.ARRaycastManager");
             public static string TrackedPoseDriver => AssetGuids.Unity("UnityEngine.InputSystem.XR.TrackedPoseDriver");

@@ -100,6 +100,7 @@ namespace SailingPlus.ARWater.Tools.Tests.Unity
             {
                 SampleScene.Scripts.ARCameraManager, SampleScene.Scripts.ARCameraBackground, SampleScene.Scripts.TrackedPoseDriver,
                 SampleScene.Scripts.CameraData, SampleScene.Scripts.ARCameraFeed, SampleScene.Scripts.ARLightEstimation,
+                SampleScene.Scripts.AROcclusionManager, SampleScene.Scripts.ARWaterDepth,
             }));
             Assert.That(s.ComponentsOf(cameraObject).Select(c => c.TypeName), Does.Contain("AudioListener"));
             Assert.That(camera["m_ClearFlags"].Int, Is.EqualTo(2), "solid colour: the AR background draws over it");
@@ -140,6 +141,34 @@ namespace SailingPlus.ARWater.Tools.Tests.Unity
             Assert.That(estimation.Body.Keys.Where(k => k.StartsWith("_", StringComparison.Ordinal)), Is.EqualTo(fields.Select(f => f.name)));
             foreach (var (name, init) in fields.Where(f => f.init != "null"))
                 Assert.That(estimation[name].Text, Is.EqualTo(init == "true" ? "1" : init == "false" ? "0" : init.TrimEnd('f')), name);
+        }
+
+        // The depth tier: AR Foundation's occlusion requests the phone's depth (where it has one) and ARWaterDepth reads
+        // whether it reaches URP's depth texture. Field names and values as AROcclusionManager 6.0.8 serializes them.
+        [Test]
+        public void TheOcclusionManagerRequestsEnvironmentDepthForTheDepthTier()
+        {
+            SampleScene s = Load();
+            UnityYamlObject occlusion = s.OnMainCamera(SampleScene.Scripts.AROcclusionManager);
+            Assert.That(occlusion, Is.Not.Null, "on the AR camera, where ARCameraBackground reads it");
+            Assert.That(occlusion["m_Enabled"].Int, Is.EqualTo(1));
+            Assert.That(occlusion["m_EnvironmentDepthMode"].Int, Is.EqualTo(1), "EnvironmentDepthMode.Fastest");
+            Assert.That(occlusion["m_OcclusionPreferenceMode"].Int, Is.EqualTo(0), "OcclusionPreferenceMode.PreferEnvironmentOcclusion");
+            Assert.That(occlusion["m_HumanSegmentationStencilMode"].Int, Is.EqualTo(0), "no human segmentation (ARCore has none)");
+            Assert.That(occlusion["m_HumanSegmentationDepthMode"].Int, Is.EqualTo(0));
+            Assert.That(occlusion["m_EnvironmentDepthTemporalSmoothing"].Int, Is.EqualTo(1));
+
+            UnityYamlObject depth = s.OnMainCamera(SampleScene.Scripts.ARWaterDepth);
+            Assert.That(depth, Is.Not.Null);
+            Assert.That(depth["m_Enabled"].Int, Is.EqualTo(1));
+            Assert.That(depth["_occlusionManager"].FileId, Is.EqualTo(occlusion.FileId));
+            Assert.That(depth.Body.Keys.Where(k => k.StartsWith("_", StringComparison.Ordinal)), Is.EqualTo(new[] { "_occlusionManager" }),
+                "every serialized field of ARWaterDepth_Properties.cs");
+
+            // The camera takes the pipeline's Depth Texture (on in the sample's URP asset) and renders without MSAA there.
+            UnityYamlObject data = s.OnMainCamera(SampleScene.Scripts.CameraData);
+            Assert.That(data["m_RequiresDepthTextureOption"].Int, Is.EqualTo(2), "CameraOverrideOption.UsePipelineSettings");
+            Assert.That(data["m_RendererIndex"].Int, Is.EqualTo(0), "the main renderer, which copies depth After Opaques");
         }
 
         [Test]

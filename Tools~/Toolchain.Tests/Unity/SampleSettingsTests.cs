@@ -118,6 +118,7 @@ namespace SailingPlus.ARWater.Tools.Tests.Unity
             Assert.That(urp.Fields["m_SupportsHDR"], Is.EqualTo("0"));
             Assert.That(urp.Fields["m_RendererType"], Is.EqualTo("1"), "RendererType.UniversalRenderer");
             Assert.That(urp.Fields["m_UseSRPBatcher"], Is.EqualTo("1"));
+            Assert.That(urp.Fields["m_RequireDepthTexture"], Is.EqualTo("1"), "the depth tier reads the real world's depth from URP's depth texture");
         }
 
         [Test]
@@ -141,6 +142,9 @@ namespace SailingPlus.ARWater.Tools.Tests.Unity
             Assert.That(renderer.Fields["postProcessData"], Is.EqualTo("{fileID: 11400000, guid: " + UrpAssetGuid("Runtime/Data/PostProcessData.asset") + ", type: 2}"));
             // AR Foundation's XR Simulation needs depth priming off (AR Foundation 6.0 manual, URP setup).
             Assert.That(renderer.Fields["m_DepthPrimingMode"], Is.EqualTo("0"));
+            // The depth tier (WaterDepthRules): the depth texture copied After Opaques (CopyDepthMode.AfterOpaques = 0),
+            // after the camera background wrote the real world's depth and before the water reads it.
+            Assert.That(renderer.Fields["m_CopyDepthMode"], Is.EqualTo("0"));
         }
 
         [Test]
