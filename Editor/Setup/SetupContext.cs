@@ -21,6 +21,7 @@ namespace SailingPlus.ARWater.Editor
         public ScriptableRendererData reflectionRenderer;
         public ARLightEstimation lightEstimation;
         public ARCameraManager lightEstimationCameraManager;
+        public ARWaterDepth waterDepth;
         public SetupInputs inputs;
 
         // URP keeps a camera's renderer index and its default index private; the inspector reads them as
@@ -90,7 +91,40 @@ namespace SailingPlus.ARWater.Editor
                 s.lightEstimationHasCameraManager = c.lightEstimationCameraManager != null;
                 if (c.lightEstimationCameraManager != null) s.requestedLightEstimation = c.lightEstimationCameraManager.requestedLightEstimation;
             }
+            c.waterDepth = Object.FindAnyObjectByType<ARWaterDepth>();
+            s.hasWaterDepth = c.waterDepth != null && c.waterDepth.enabled;
+            if (c.waterDepth != null) s.waterDepthProblems = WaterDepthRules.Check(DepthSetup(c.waterDepth, c.pipeline));
             return c;
+        }
+
+        // What ARWaterDepth will read on its camera, from the objects as they are in the Editor (no session runs).
+        static WaterDepthInputs DepthSetup(ARWaterDepth depth, UniversalRenderPipelineAsset pipeline)
+        {
+            var d = new WaterDepthInputs();
+            AROcclusionManager manager = depth.occlusionManager != null ? depth.occlusionManager : depth.GetComponent<AROcclusionManager>();
+            d.hasOcclusionManager = manager != null;
+            if (manager != null)
+            {
+                d.occlusionManagerEnabled = manager.enabled;
+                d.requestedMode = manager.requestedEnvironmentDepthMode;
+                d.preference = manager.requestedOcclusionPreferenceMode;
+            }
+            d.backgroundRendering = depth.TryGetComponent(out ARCameraBackground background) && background.enabled;
+            CameraBackgroundRenderingMode renderMode = depth.TryGetComponent(out ARCameraManager cameraManager)
+                ? cameraManager.requestedBackgroundRenderingMode : CameraBackgroundRenderingMode.Any;
+
+            bool hasData = depth.TryGetComponent(out UniversalAdditionalCameraData data);
+            d.depthTexture = CameraOverride.Resolve(hasData, hasData ? data.requiresDepthOption : CameraOverrideOption.UsePipelineSettings,
+                pipeline != null && pipeline.supportsCameraDepthTexture);
+            var rendererData = Renderer(pipeline, RendererIndex(pipeline, hasData ? ReadInt(data, k_CameraRendererIndex, -1) : -1)) as UniversalRendererData;
+            d.rendererKnown = rendererData != null;
+            if (rendererData != null)
+            {
+                d.copyDepthMode = rendererData.copyDepthMode;
+                d.depthPrimingMode = rendererData.depthPrimingMode;
+            }
+            d.msaa = pipeline != null && pipeline.msaaSampleCount > 1 && depth.TryGetComponent(out Camera camera) && camera.allowMSAA;
+            return WaterDepthRules.OnAPhoneWithDepth(d, renderMode);
         }
 
         // What URP picks its main light from: RenderSettings.sun, else the brightest enabled directional light.

@@ -1,4 +1,5 @@
 using System.Collections.Generic;
+using SailingPlus.ARWater.AR;
 using UnityEngine.XR.ARFoundation;
 
 namespace SailingPlus.ARWater.Editor
@@ -47,6 +48,7 @@ namespace SailingPlus.ARWater.Editor
         NoDirectionalLight,
         LightEstimationWithoutCameraManager,
         LightEstimationNotRequested,
+        DepthTier,
     }
 
     public readonly struct SetupIssue
@@ -104,6 +106,11 @@ namespace SailingPlus.ARWater.Editor
         public bool hasLightEstimation;
         public bool lightEstimationHasCameraManager;
         public LightEstimation requestedLightEstimation;
+
+        // An enabled ARWaterDepth (the optional depth tier), and WaterDepthRules.Check of its camera's setup as a phone
+        // with depth would run it (WaterDepthRules.OnAPhoneWithDepth): the project's problems only.
+        public bool hasWaterDepth;
+        public WaterDepthProblems waterDepthProblems;
     }
 
     // The setup checker's rules: a pure function of SetupInputs, tested headless.
@@ -164,6 +171,19 @@ namespace SailingPlus.ARWater.Editor
                     SetupFix.None));
 
             if (s.hasLightEstimation) EvaluateLightEstimation(s, issues);
+
+            if (s.hasWaterDepth) EvaluateDepthTier(s, issues);
+        }
+
+        // Information only: the tier is optional, and the water works without it on every phone. The camera
+        // background's absence is its own warning above.
+        static void EvaluateDepthTier(SetupInputs s, List<SetupIssue> issues)
+        {
+            WaterDepthProblems problems = WaterDepthRules.Relevant(s.waterDepthProblems & ~WaterDepthProblems.NoCameraBackground);
+            string message = problems == WaterDepthProblems.None
+                ? "Depth tier set up: on phones with depth the water's refraction and colour follow the real depth and it fades softly around real objects; phones without depth render it without (one information line in the log)."
+                : "Depth tier: " + WaterDepthRules.Describe(problems).Replace("\n", " ");
+            issues.Add(new SetupIssue(SetupCheck.DepthTier, SetupSeverity.Info, message, SetupFix.None));
         }
 
         static void EvaluateLightEstimation(SetupInputs s, List<SetupIssue> issues)

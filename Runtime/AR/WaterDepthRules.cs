@@ -119,6 +119,21 @@ namespace SailingPlus.ARWater.AR
             return problems;
         }
 
+        // The project's setup as a phone with depth would run it (the setup checker, in the Editor): the session
+        // tracks, the device supports and produces the requested depth, and the camera background draws in the mode
+        // its ARCameraManager requests (Any: before the opaques, ARCore's choice). Check then finds only the setup's
+        // problems, never the device's.
+        public static WaterDepthInputs OnAPhoneWithDepth(WaterDepthInputs setup, CameraBackgroundRenderingMode requestedRenderMode)
+        {
+            setup.sessionState = ARSessionState.SessionTracking;
+            setup.support = Supported.Supported;
+            setup.currentMode = setup.requestedMode;
+            setup.renderingMode = setup.backgroundRendering
+                ? requestedRenderMode == CameraBackgroundRenderingMode.AfterOpaques ? XRCameraBackgroundRenderingMode.AfterOpaques : XRCameraBackgroundRenderingMode.BeforeOpaques
+                : XRCameraBackgroundRenderingMode.None;
+            return setup;
+        }
+
         public static EnvironmentDepthLevel Level(WaterDepthProblems problems)
         {
             if ((problems & WaterDepthProblems.NoDepth) != 0) return EnvironmentDepthLevel.None;

@@ -236,5 +236,57 @@ namespace SailingPlus.ARWater.Tests
             SetupRules.Evaluate(Good(), list);
             Assert.That(list.Any(i => i.message == "stale"), Is.False);
         }
+
+        // The optional depth tier: information only, and nothing at all without an ARWaterDepth.
+        [Test]
+        public void TheDepthTierIsReportedAsInformationOnlyWhereThereIsAnARWaterDepth()
+        {
+            SetupInputs s = Good();
+            s.waterDepthProblems = SailingPlus.ARWater.AR.WaterDepthProblems.NoOcclusionManager;
+            Assert.That(Issues(s).Select(i => i.check), Has.None.EqualTo(SetupCheck.DepthTier), "no ARWaterDepth: the paper's water, nothing to say");
+
+            s.hasWaterDepth = true;
+            s.waterDepthProblems = SailingPlus.ARWater.AR.WaterDepthProblems.None;
+            SetupIssue ready = Single(s, SetupCheck.DepthTier);
+            Assert.That(ready.severity, Is.EqualTo(SetupSeverity.Info));
+            Assert.That(ready.message, Does.StartWith("Depth tier set up"));
+
+            s.waterDepthProblems = SailingPlus.ARWater.AR.WaterDepthProblems.DepthCopyAfterTransparents | SailingPlus.ARWater.AR.WaterDepthProblems.Msaa;
+            SetupIssue copy = Single(s, SetupCheck.DepthTier);
+            Assert.That(copy.severity, Is.EqualTo(SetupSeverity.Info));
+            Assert.That(copy.message, Does.Contain("After Transparents").And.Contain("MSAA").And.Not.Contain("\n"));
+
+            s.waterDepthProblems = SailingPlus.ARWater.AR.WaterDepthProblems.NoOcclusionManager | SailingPlus.ARWater.AR.WaterDepthProblems.NoCameraBackground
+                                   | SailingPlus.ARWater.AR.WaterDepthProblems.Msaa;
+            SetupIssue missing = Single(s, SetupCheck.DepthTier);
+            Assert.That(missing.message, Does.Contain("No AROcclusionManager").And.Not.Contain("MSAA"), "the first missing piece");
+            Assert.That(Issues(s).Where(i => i.severity != SetupSeverity.Info), Is.Empty);
+
+            s.waterDepthProblems = SailingPlus.ARWater.AR.WaterDepthProblems.NoCameraBackground;
+            Assert.That(Single(s, SetupCheck.DepthTier).message, Does.StartWith("Depth tier set up"), "a missing camera background is its own warning");
+        }
+
+        // The Editor's view of a camera as a phone with depth would run it: only the setup can make problems.
+        [TestCase(UnityEngine.XR.ARFoundation.CameraBackgroundRenderingMode.Any, SailingPlus.ARWater.AR.WaterDepthProblems.None)]
+        [TestCase(UnityEngine.XR.ARFoundation.CameraBackgroundRenderingMode.BeforeOpaques, SailingPlus.ARWater.AR.WaterDepthProblems.None)]
+        [TestCase(UnityEngine.XR.ARFoundation.CameraBackgroundRenderingMode.AfterOpaques, SailingPlus.ARWater.AR.WaterDepthProblems.BackgroundAfterOpaques)]
+        public void TheSetupIsJudgedAsOnAPhoneWithDepth(UnityEngine.XR.ARFoundation.CameraBackgroundRenderingMode mode, SailingPlus.ARWater.AR.WaterDepthProblems expected)
+        {
+            var setup = new SailingPlus.ARWater.AR.WaterDepthInputs
+            {
+                hasOcclusionManager = true, occlusionManagerEnabled = true,
+                requestedMode = UnityEngine.XR.ARSubsystems.EnvironmentDepthMode.Fastest,
+                backgroundRendering = true, depthTexture = true, rendererKnown = true,
+                copyDepthMode = UnityEngine.Rendering.Universal.CopyDepthMode.AfterOpaques,
+            };
+            var phone = SailingPlus.ARWater.AR.WaterDepthRules.OnAPhoneWithDepth(setup, mode);
+            Assert.That(SailingPlus.ARWater.AR.WaterDepthRules.Check(phone), Is.EqualTo(expected));
+            setup.requestedMode = UnityEngine.XR.ARSubsystems.EnvironmentDepthMode.Disabled;
+            Assert.That(SailingPlus.ARWater.AR.WaterDepthRules.Check(SailingPlus.ARWater.AR.WaterDepthRules.OnAPhoneWithDepth(setup, mode)),
+                Is.EqualTo(SailingPlus.ARWater.AR.WaterDepthProblems.NotRequested | expected));
+            setup.backgroundRendering = false;
+            Assert.That(SailingPlus.ARWater.AR.WaterDepthRules.OnAPhoneWithDepth(setup, mode).renderingMode,
+                Is.EqualTo(UnityEngine.XR.ARSubsystems.XRCameraBackgroundRenderingMode.None));
+        }
     }
 }

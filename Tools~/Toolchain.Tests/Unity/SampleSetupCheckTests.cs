@@ -18,6 +18,8 @@ namespace SailingPlus.ARWater.Tools.Tests.Unity
         {
             public int DefaultRendererIndex;
             public bool OpaqueTexture;
+            public bool DepthTexture;
+            public int MsaaSamples;
             public readonly List<UnityYamlFile> Renderers = new List<UnityYamlFile>();
 
             public static Pipeline Load()
@@ -30,6 +32,9 @@ namespace SailingPlus.ARWater.Tools.Tests.Unity
                 {
                     DefaultRendererIndex = asset["m_DefaultRendererIndex"].Int,
                     OpaqueTexture = asset["m_RequireOpaqueTexture"].Bool,
+                    DepthTexture = asset["m_RequireDepthTexture"].Bool,
+                    // MsaaQuality: 1 (Disabled), 2, 4, 8: the sample count.
+                    MsaaSamples = asset["m_MSAA"].Int,
                 };
                 foreach (YamlNode r in asset["m_RendererDataList"].Items) p.Renderers.Add(UnityYamlFile.Load(byGuid[r.Guid]));
                 return p;
@@ -109,6 +114,34 @@ namespace SailingPlus.ARWater.Tools.Tests.Unity
                 inputs.lightEstimationHasCameraManager = manager != null;
                 if (manager != null) inputs.requestedLightEstimation = (UnityEngine.XR.ARFoundation.LightEstimation)manager["m_LightEstimation"].Int;
             }
+
+            // The depth tier, as SetupContext.DepthSetup reads ARWaterDepth's camera (here the AR camera).
+            UnityYamlObject waterDepth = s.Scene.WithScript(SampleScene.Scripts.ARWaterDepth).SingleOrDefault();
+            inputs.hasWaterDepth = waterDepth != null && waterDepth["m_Enabled"].Int == 1;
+            if (waterDepth != null)
+            {
+                UnityYamlObject occlusion = waterDepth["_occlusionManager"].FileId != 0 ? s.Scene[waterDepth["_occlusionManager"].FileId]
+                    : s.OnMainCamera(SampleScene.Scripts.AROcclusionManager);
+                var d = new SailingPlus.ARWater.AR.WaterDepthInputs { hasOcclusionManager = occlusion != null };
+                if (occlusion != null)
+                {
+                    d.occlusionManagerEnabled = occlusion["m_Enabled"].Int == 1;
+                    d.requestedMode = (UnityEngine.XR.ARSubsystems.EnvironmentDepthMode)occlusion["m_EnvironmentDepthMode"].Int;
+                    d.preference = (UnityEngine.XR.ARSubsystems.OcclusionPreferenceMode)occlusion["m_OcclusionPreferenceMode"].Int;
+                }
+                UnityYamlObject cameraBackground = s.OnMainCamera(SampleScene.Scripts.ARCameraBackground);
+                d.backgroundRendering = cameraBackground != null && cameraBackground["m_Enabled"].Int == 1;
+                var depthOption = cameraData != null ? (UnityEngine.Rendering.Universal.CameraOverrideOption)cameraData["m_RequiresDepthTextureOption"].Int
+                    : UnityEngine.Rendering.Universal.CameraOverrideOption.UsePipelineSettings;
+                d.depthTexture = CameraOverride.Resolve(cameraData != null, depthOption, pipeline.DepthTexture);
+                UnityYamlObject renderer = pipeline.Renderers[inputs.mainRendererIndex][11400000];
+                d.rendererKnown = renderer["m_Script"].Guid == AssetGuids.Unity("UnityEngine.Rendering.Universal.UniversalRendererData");
+                d.copyDepthMode = (UnityEngine.Rendering.Universal.CopyDepthMode)renderer["m_CopyDepthMode"].Int;
+                d.depthPrimingMode = (UnityEngine.Rendering.Universal.DepthPrimingMode)renderer["m_DepthPrimingMode"].Int;
+                d.msaa = pipeline.MsaaSamples > 1 && camera["m_AllowMSAA"].Int == 1;
+                var renderMode = (UnityEngine.XR.ARFoundation.CameraBackgroundRenderingMode)s.OnMainCamera(SampleScene.Scripts.ARCameraManager)["m_RenderMode"].Int;
+                inputs.waterDepthProblems = SailingPlus.ARWater.AR.WaterDepthRules.Check(SailingPlus.ARWater.AR.WaterDepthRules.OnAPhoneWithDepth(d, renderMode));
+            }
             return inputs;
         }
 
@@ -118,8 +151,11 @@ namespace SailingPlus.ARWater.Tools.Tests.Unity
             SetupInputs inputs = Gather(SampleScene.Load(), Pipeline.Load());
             List<SetupIssue> issues = SetupRules.Evaluate(inputs);
             Assert.That(issues.Where(i => i.severity != SetupSeverity.Info).Select(i => i.check + ": " + i.message), Is.Empty);
-            // The two notes it shows for the sample, both about settings that are as intended.
-            Assert.That(issues.Select(i => i.check), Is.EquivalentTo(new[] { SetupCheck.RefractionUsesOpaqueTexture, SetupCheck.ReflectedLayersIncludeWater }));
+            // The three notes it shows for the sample, all about settings that are as intended.
+            Assert.That(issues.Select(i => i.check), Is.EquivalentTo(new[] { SetupCheck.RefractionUsesOpaqueTexture, SetupCheck.ReflectedLayersIncludeWater, SetupCheck.DepthTier }));
+            Assert.That(issues.Single(i => i.check == SetupCheck.DepthTier).message, Does.StartWith("Depth tier set up"));
+            Assert.That(inputs.hasWaterDepth, Is.True);
+            Assert.That(inputs.waterDepthProblems, Is.EqualTo(SailingPlus.ARWater.AR.WaterDepthProblems.None), "occlusion requested, depth texture copied After Opaques, no MSAA");
 
             // What that rests on, read from the files:
             Assert.That(inputs.mainRendererIndex, Is.EqualTo(0));
@@ -162,6 +198,16 @@ namespace SailingPlus.ARWater.Tools.Tests.Unity
             broken = UnityYamlFile.Parse(text.Replace(request, "\n  m_LightEstimation: 0\n"), "modified scene");
             issue = SetupRules.Evaluate(Gather(new SampleScene(broken), Pipeline.Load())).Single(i => i.check == SetupCheck.LightEstimationNotRequested);
             Assert.That(issue.fix, Is.EqualTo(SetupFix.RequestLightEstimation));
+
+            // And an occlusion manager that requests no depth: the depth tier's note says so.
+            string depthMode = "\n  m_EnvironmentDepthMode: 1\n";
+            Assert.That(text, Does.Contain(depthMode));
+            broken = UnityYamlFile.Parse(text.Replace(depthMode, "\n  m_EnvironmentDepthMode: 0\n"), "modified scene");
+            inputs = Gather(new SampleScene(broken), Pipeline.Load());
+            Assert.That(inputs.waterDepthProblems, Is.EqualTo(SailingPlus.ARWater.AR.WaterDepthProblems.NotRequested));
+            issue = SetupRules.Evaluate(inputs).Single(i => i.check == SetupCheck.DepthTier);
+            Assert.That(issue.severity, Is.EqualTo(SetupSeverity.Info));
+            Assert.That(issue.message, Does.Contain("Environment Depth Mode is Disabled"));
         }
     }
 }
