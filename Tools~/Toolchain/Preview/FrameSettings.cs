@@ -106,6 +106,10 @@ namespace SailingPlus.ARWater.Tools.Preview
         public float CausticsDepth = 0.2f;            // CausticsPlane._depth (the lookup's _CausticsDepth; the quad lies just under the water)
         public bool OpaqueTexture = true;             // URP asset "Opaque Texture"; off: the water refracts the feed (_REFRACTION_FEED)
         public int OpaqueDownsampling = 2;            // URP asset "Opaque Downsampling": 2x Bilinear is URP's default; 1 = none
+        // ARWaterDepth's level for the AR camera: None = a phone without depth (the paper's); DepthBuffer = occlusion only
+        // (the background writes the simulated depth image into the depth buffer); DepthTexture = also URP's depth
+        // texture copied After Opaques and the water's _DEPTH variant (preview --depth).
+        public EnvironmentDepthLevel EnvironmentDepth = EnvironmentDepthLevel.None;
 
         public int CameraSupersampling = 2;           // the simulated camera renders the room at this scale, then filters
         public float SensorNoise = 0.012f;

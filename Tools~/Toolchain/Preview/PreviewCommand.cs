@@ -26,6 +26,9 @@ namespace SailingPlus.ARWater.Tools.Preview
   --effects all|none|LIST  effects of --shots frame and of the animation, e.g. distortion,refraction,planar,caustics,objects
                            (planar or analytic picks the reflection; 'water' alone draws the base water)
   --set water._Name=v[,v..] | caustics._Name=v[,v..]   material overrides on top of the package's defaults (repeatable)
+  --depth                  a phone with depth (ARWaterDepth's Depth Texture level): the background writes the simulated
+                           depth image into the depth buffer, URP's depth texture is copied after the opaques, and the
+                           water renders its depth tier (_DEPTH); without it, a phone without depth (the paper's)
   --write-references       re-render the golden-image references (Toolchain.Tests/Preview/ReferenceImages) and exit";
 
         public static int Run(string[] args)
@@ -72,9 +75,10 @@ namespace SailingPlus.ARWater.Tools.Preview
                     return 0;
                 }
                 Directory.CreateDirectory(o.Out);
-                Console.WriteLine($"preview: {renderer.Gpu.DeviceName}, {o.Width}x{o.Height}, {o.DescribeOverrides()}, output {o.Out}");
+                Console.WriteLine($"preview: {renderer.Gpu.DeviceName}, {o.Width}x{o.Height}, {o.DescribeOverrides()}{(o.Depth ? ", with the phone's depth (--depth)" : "")}, output {o.Out}");
 
-                var template = new FrameSettings { Width = o.Width, Height = o.Height, Time = o.Time };
+                var template = new FrameSettings { Width = o.Width, Height = o.Height, Time = o.Time,
+                    EnvironmentDepth = o.Depth ? EnvironmentDepthLevel.DepthTexture : EnvironmentDepthLevel.None };
                 var shots = SelectShots(o, template);
                 int frames = o.Frames;
                 int count = shots.Count + frames + (o.WritesCameraImages ? 1 : 0);
@@ -158,7 +162,7 @@ namespace SailingPlus.ARWater.Tools.Preview
             public string Pose = "default";
             public bool Walk;
             public Effects Effects = new Effects();
-            public bool WriteReferences, Help;
+            public bool WriteReferences, Help, Depth;
             readonly List<(string material, string name, float[] values)> _sets = new List<(string, string, float[])>();
 
             public bool WritesCameraImages => Shots == "all";
@@ -206,6 +210,7 @@ namespace SailingPlus.ARWater.Tools.Preview
                         case "--effects": o.Effects = ParseEffects(Value()); break;
                         case "--set": o._sets.Add(ParseSet(Value())); break;
                         case "--write-references": o.WriteReferences = true; break;
+                        case "--depth": o.Depth = true; break;
                         default: throw new ArgumentException("unknown option " + a);
                     }
                 }

@@ -41,16 +41,19 @@ namespace SailingPlus.ARWater.Tools.Preview
         {
             public int Width, Height, Supersampling;
             public GpuTexture WorldColor, WorldDepth, CameraImage, Feed, Reflection, ReflectionDepth, Color, Depth, Opaque, Output, CausticsLayer;
+            // The depth tier (FrameSettings.EnvironmentDepth): ARCore's depth image (eye depth in metres in r) and
+            // URP's depth texture (_CameraDepthTexture), made on first use.
+            public GpuTexture EnvironmentDepth, DepthTexture;
 
             public void Dispose()
             {
-                foreach (var t in new[] { WorldColor, WorldDepth, CameraImage, Feed, Reflection, ReflectionDepth, Color, Depth, Opaque, Output, CausticsLayer }) t?.Dispose();
+                foreach (var t in new[] { WorldColor, WorldDepth, CameraImage, Feed, Reflection, ReflectionDepth, Color, Depth, Opaque, Output, CausticsLayer, EnvironmentDepth, DepthTexture }) t?.Dispose();
             }
         }
 
         readonly GpuContext _gpu;
         readonly bool _ownsGpu;
-        readonly ShaderPass _waterPass, _causticsPass, _backgroundPlanePass, _worldPass, _litPass, _screenBackgroundPass, _sensorPass;
+        readonly ShaderPass _waterPass, _causticsPass, _backgroundPlanePass, _worldPass, _litPass, _screenBackgroundPass, _screenBackgroundDepthPass, _sensorPass;
         readonly Dictionary<string, PipelineEntry> _pipelines = new Dictionary<string, PipelineEntry>(StringComparer.Ordinal);
         readonly Dictionary<MeshData, GpuMesh> _meshes = new Dictionary<MeshData, GpuMesh>();
         readonly Dictionary<(TexturePixels, int), GpuTexture> _textures = new Dictionary<(TexturePixels, int), GpuTexture>();
@@ -77,6 +80,7 @@ namespace SailingPlus.ARWater.Tools.Preview
                 _worldPass = ShaderPass.Load(Path.Combine(ShaderFolder, "PreviewWorld.shader"));
                 _litPass = ShaderPass.Load(Path.Combine(ShaderFolder, "PreviewLit.shader"));
                 _screenBackgroundPass = ShaderPass.Load(Path.Combine(ShaderFolder, "PreviewScreen.shader"), "Background");
+                _screenBackgroundDepthPass = ShaderPass.Load(Path.Combine(ShaderFolder, "PreviewScreen.shader"), "BackgroundDepth");
                 _sensorPass = ShaderPass.Load(Path.Combine(ShaderFolder, "PreviewScreen.shader"), "Sensor");
 
                 (_flowMap, _flowSampler) = PackageTexture("FlowMap.png");
@@ -149,6 +153,28 @@ namespace SailingPlus.ARWater.Tools.Preview
                 cmd.EndRenderPass();
             });
 
+            // 0b. The depth tier: the phone's depth image of the room (ARCore's, from the simulated camera's depth), which
+            // AR Foundation gives the camera background's material.
+            var depthLevel = settings.EnvironmentDepth;
+            if (depthLevel != EnvironmentDepthLevel.None)
+            {
+                var sw0 = Stopwatch.StartNew();
+                _targets.EnvironmentDepth ??= _gpu.CreateTexture(w, h, TextureFormat.Rgba16Float);
+                _samplers[_targets.EnvironmentDepth] = SamplerDesc.PointClamp;
+                var metres = EyeDepthMillimetres(projection);
+                var texels = new float[w * h * 4];
+                // Render-texture rows: v = 0 (row 0) is the bottom of the view.
+                for (int y = 0; y < h; y++)
+                    for (int x = 0; x < w; x++)
+                    {
+                        int t = ((h - 1 - y) * w + x) * 4;
+                        texels[t] = metres[y * w + x] / 1000f;
+                        texels[t + 3] = 1f;
+                    }
+                _targets.EnvironmentDepth.Upload(texels);
+                timings.Add(new PassTiming("camera image (simulated phone depth)", sw0.Elapsed.TotalMilliseconds));
+            }
+
             // 1. ARCameraFeed: the reduced, screen-aligned copy, published as _ARWaterCameraFeedTex.
             Timed(timings, "camera feed copy (ARCameraFeed)", cmd => cmd.Blit(_targets.CameraImage, _targets.Feed, linear: true));
             globalTextures["_ARWaterCameraFeedTex"] = _targets.Feed;
@@ -187,8 +213,10 @@ namespace SailingPlus.ARWater.Tools.Preview
             Timed(timings, "background + opaques + caustics", cmd =>
             {
                 BeginCameraPass(cmd, _targets.Color, _targets.Depth, NVector4.Zero, 0f);
-                var background = new Material(_screenBackgroundPass);
+                // With occlusion (an AROcclusionManager) AR Foundation's background writes the real world's depth too.
+                var background = new Material(depthLevel != EnvironmentDepthLevel.None ? _screenBackgroundDepthPass : _screenBackgroundPass);
                 background.SetTexture("_MainTex", _targets.CameraImage);
+                if (depthLevel != EnvironmentDepthLevel.None) background.SetTexture("_EnvironmentDepth", _targets.EnvironmentDepth);
                 DrawFullScreen(cmd, background, camera, globals, globalTextures);
                 if (settings.Effects.VirtualObjects)
                     foreach (var item in Scene.Virtual.Where(i => Visible(settings, i)).OrderBy(i => i.Material.Queue)) Draw(cmd, item.Material, Mesh(item.Mesh), item.ObjectToWorld, camera, globals, globalTextures, null);
@@ -197,6 +225,14 @@ namespace SailingPlus.ARWater.Tools.Preview
                         settings.Fault == PlantedFault.CausticsOpaque ? BlendMode.Opaque : (BlendMode?)null);
                 cmd.EndRenderPass();
             });
+            if (depthLevel == EnvironmentDepthLevel.DepthTexture)
+            {
+                // URP's Depth Texture Mode After Opaques: the depth attachment, real world included, copied.
+                _targets.DepthTexture ??= _gpu.CreateTexture(w, h, DepthFormat);
+                _samplers[_targets.DepthTexture] = SamplerDesc.PointClamp;
+                Timed(timings, "depth texture copy", cmd => cmd.Copy(_targets.Depth, _targets.DepthTexture));
+                globalTextures["_CameraDepthTexture"] = _targets.DepthTexture;
+            }
             if (settings.OpaqueTexture)
             {
                 Timed(timings, "opaque texture copy", cmd => cmd.Blit(_targets.Color, _targets.Opaque, linear: true));
@@ -254,6 +290,9 @@ namespace SailingPlus.ARWater.Tools.Preview
             m.Set("_Reflection", e.Reflection == ReflectionMode.Off ? 0f : e.Reflection == ReflectionMode.Planar ? 1f : 2f);
             foreach (var kv in s.Water) m.Set(kv.Key, kv.Value);
             if (!s.OpaqueTexture) m.EnableKeyword("_REFRACTION_FEED");
+            // WaterSurface with ARWaterDepth's level for this camera (WaterKeywords.For, EnvironmentDepth.TestBias).
+            if (s.EnvironmentDepth == EnvironmentDepthLevel.DepthTexture) m.EnableKeyword("_DEPTH");
+            m.Set("_DepthTestBias", EnvironmentDepth.TestBias(s.EnvironmentDepth, m.GetFloat("_EdgeSoftness")));
             // WaterSurface: _FlowPhase from the water clock, with this material's speed and jump.
             var jump = m.Get("_Jump");
             var phase = s.Fault == PlantedFault.SinglePrecisionClock
@@ -282,6 +321,8 @@ namespace SailingPlus.ARWater.Tools.Preview
             m.Set("_Distortion", s.Effects.Distortion ? 1f : 0f);
             m.Set("_Caustics", s.Effects.Caustics ? 1f : 0f);
             foreach (var kv in s.Caustics) m.Set(kv.Key, kv.Value);
+            // CausticsPlane.OnBeginCameraRendering: the water's Edge Softness where the depth buffer holds real depth.
+            m.Set("_DepthTestBias", EnvironmentDepth.TestBias(s.EnvironmentDepth, water.GetFloat("_EdgeSoftness")));
             return m;
         }
 
@@ -476,6 +517,12 @@ namespace SailingPlus.ARWater.Tools.Preview
                         set.Texture(slot.Binding, ResolveTexture(material, slot.Name, globalTextures));
                         break;
                     case BindingKind.Sampler:
+                        // Core RP's GlobalSamplers.hlsl: samplers of their own, not of a texture.
+                        if (slot.Name == "sampler_PointClamp")
+                        {
+                            set.Sampler(slot.Binding, SamplerDesc.PointClamp);
+                            break;
+                        }
                         string textureName = slot.Name.StartsWith("sampler", StringComparison.Ordinal) ? slot.Name.Substring("sampler".Length) : slot.Name;
                         var texture = ResolveTexture(material, textureName, globalTextures);
                         set.Sampler(slot.Binding, _samplers.TryGetValue(texture, out var desc) ? desc : SamplerDesc.LinearClamp);
@@ -698,12 +745,13 @@ namespace SailingPlus.ARWater.Tools.Preview
             return image;
         }
 
-        // Reversed-Z depth -> eye depth in millimetres (ARCore's DEPTH16 unit), 0 where nothing was drawn.
-        Image ReadDepthImage(Matrix4x4 projection)
+        // Reversed-Z depth of the simulated camera -> eye depth in whole millimetres (ARCore's DEPTH16 unit), 0 where
+        // nothing was drawn; per frame pixel, rows top first.
+        float[] EyeDepthMillimetres(Matrix4x4 projection)
         {
             int ss = _targets.Supersampling, w = _targets.Width, h = _targets.Height;
             var depth = _targets.WorldDepth.ReadFloats();
-            var image = new Image(w, h);
+            var mm = new float[w * h];
             float p22 = projection.m22, p23 = projection.m23;
             for (int y = 0; y < h; y++)
             {
@@ -711,11 +759,22 @@ namespace SailingPlus.ARWater.Tools.Preview
                 for (int x = 0; x < w; x++)
                 {
                     float d = depth[sy * w * ss + x * ss + ss / 2];
-                    float mm = d <= 0f ? 0f : p23 / (p22 + 1f - 2f * d) * 1000f;
-                    float v = Mathf.Clamp(Mathf.Round(mm), 0f, 65535f) / 65535f;
-                    image.SetPixel(x, y, v, v, v, 1f);
+                    mm[y * w + x] = d <= 0f ? 0f : Mathf.Clamp(Mathf.Round(p23 / (p22 + 1f - 2f * d) * 1000f), 0f, 65535f);
                 }
             }
+            return mm;
+        }
+
+        Image ReadDepthImage(Matrix4x4 projection)
+        {
+            var mm = EyeDepthMillimetres(projection);
+            var image = new Image(_targets.Width, _targets.Height);
+            for (int y = 0; y < image.Height; y++)
+                for (int x = 0; x < image.Width; x++)
+                {
+                    float v = mm[y * image.Width + x] / 65535f;
+                    image.SetPixel(x, y, v, v, v, 1f);
+                }
             return image;
         }
 

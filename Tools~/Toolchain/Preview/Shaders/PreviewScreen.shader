@@ -1,6 +1,8 @@
 // Full-screen passes of the preview (not part of the package), one triangle from SV_VertexID:
 // - Background: draws the camera image behind everything, as AR Foundation's ARCameraBackground does
 //   before the opaques (its display transform is the identity here: the image is already screen-aligned).
+// - BackgroundDepth: the same with an AROcclusionManager: AR Foundation's background then also writes the real
+//   world's depth (ARCore's depth image, eye depth in metres; 0 = none, the far plane) as the fragment's depth.
 // - Sensor: the simulated phone camera's image processing: 2x2 supersampled HDR room -> exposure, soft
 //   roll-off, vignette and a little sensor noise -> the 8-bit sRGB camera image.
 // Screen UV follows _ProjectionParams.x as ARWaterScreenPosition does, so v = 1 is the top of the view.
@@ -9,6 +11,7 @@ Shader "Hidden/Sailing+ Preview/Screen"
     Properties
     {
         _MainTex("Image", 2D) = "black" {}
+        _EnvironmentDepth("Environment Depth (m)", 2D) = "black" {}
         _Exposure("Exposure", Float) = 1
         _Vignette("Vignette", Float) = 0.35
         _Noise("Noise", Float) = 0.012
@@ -61,6 +64,30 @@ Shader "Hidden/Sailing+ Preview/Screen"
 
             float4 BackgroundFragment(Varyings input) : SV_Target
             {
+                return float4(SAMPLE_TEXTURE2D(_MainTex, sampler_MainTex, input.uv).rgb, 1.0);
+            }
+            ENDHLSL
+        }
+
+        Pass
+        {
+            Name "BackgroundDepth"
+            ZWrite On
+            ZTest Always
+            Cull Off
+
+            HLSLPROGRAM
+            #pragma vertex ScreenVertex
+            #pragma fragment BackgroundDepthFragment
+
+            TEXTURE2D(_EnvironmentDepth);
+            SAMPLER(sampler_EnvironmentDepth);
+
+            // Eye depth -> device depth, the inverse of LinearEyeDepth with _ZBufferParams (reversed Z here).
+            float4 BackgroundDepthFragment(Varyings input, out float depth : SV_Depth) : SV_Target
+            {
+                float eye = SAMPLE_TEXTURE2D(_EnvironmentDepth, sampler_EnvironmentDepth, input.uv).r;
+                depth = eye > 0.0 ? saturate((1.0 / eye - _ZBufferParams.w) / _ZBufferParams.z) : 0.0;
                 return float4(SAMPLE_TEXTURE2D(_MainTex, sampler_MainTex, input.uv).rgb, 1.0);
             }
             ENDHLSL

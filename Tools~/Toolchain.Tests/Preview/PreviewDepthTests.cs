@@ -1,0 +1,173 @@
+using System;
+using System.Collections.Generic;
+using System.Linq;
+using NUnit.Framework;
+using SailingPlus.ARWater.Tools.Images;
+using SailingPlus.ARWater.Tools.Preview;
+using SailingPlus.ARWater.Tools.Preview.Scene;
+using UnityEngine;
+using static SailingPlus.ARWater.Tools.Tests.Preview.PreviewTestRenderer;
+
+namespace SailingPlus.ARWater.Tools.Tests.Preview
+{
+    using ReflectionMode = SailingPlus.ARWater.Tools.Preview.ReflectionMode;
+    using ColorSpace = SailingPlus.ARWater.Tools.Preview.Scene.ColorSpace;
+
+    // The depth tier in the preview (FrameSettings.EnvironmentDepth, preview --depth): the simulated room's depth
+    // image written into the depth buffer as AR Foundation's background does, URP's depth texture copied after the
+    // opaques, the water's _DEPTH variant. Each check returns what is wrong; the real render gives nothing and a
+    // planted mistake is caught. (Without depth the golden images show the frame is unchanged.)
+    public class PreviewDepthTests
+    {
+        // The tint alone over the room: refraction without offset (so "behind" is the very pixel), no reflection,
+        // no distortion or glint, no virtual objects, URP's opaque texture at full size. Per pixel the frame is then
+        // lerp(behind, tint, cover) * edge + behind * (1 - edge), so the tint's share can be read back.
+        static FrameSettings Tint(EnvironmentDepthLevel level)
+        {
+            var s = Small();
+            s.Effects = new Effects { Distortion = false, Refraction = true, Reflection = ReflectionMode.Off, Caustics = false, VirtualObjects = false };
+            s.Water["_RefractionStrength"] = new[] { 0f };
+            s.Water["_SpecularStrength"] = new[] { 0f };
+            s.OpaqueDownsampling = 1;
+            s.EnvironmentDepth = level;
+            return s;
+        }
+
+        static readonly float[] TintColor = { 0.20f, 0.55f, 0.60f };   // _WaterColor's default rgb (sRGB)
+        const float DefaultCover = 0.25f;                              // _WaterColor's default alpha
+
+        // Per water pixel the tint's share: dot(frame - behind, tint - behind) / |tint - behind|^2 in linear colour;
+        // NaN outside the water or where the tint is too close to what is behind to tell.
+        static float[] TintShare(FrameSettings s, bool[] mask)
+        {
+            var with = Render(s).Frame;
+            var bare = s.Clone();
+            bare.Effects.Water = false;
+            var behind = Render(bare).Frame;
+            var share = new float[mask.Length];
+            for (int i = 0; i < mask.Length; i++)
+            {
+                share[i] = float.NaN;
+                if (!mask[i]) continue;
+                var f = with.GetPixel(i % with.Width, i / with.Width);
+                var b = behind.GetPixel(i % with.Width, i / with.Width);
+                float[] F = { ColorSpace.SrgbToLinear(f.r), ColorSpace.SrgbToLinear(f.g), ColorSpace.SrgbToLinear(f.b) };
+                float[] B = { ColorSpace.SrgbToLinear(b.r), ColorSpace.SrgbToLinear(b.g), ColorSpace.SrgbToLinear(b.b) };
+                float num = 0f, den = 0f;
+                for (int c = 0; c < 3; c++)
+                {
+                    float t = ColorSpace.SrgbToLinear(TintColor[c]) - B[c];
+                    num += (F[c] - B[c]) * t;
+                    den += t * t;
+                }
+                if (den > 0.01f) share[i] = num / den;
+            }
+            return share;
+        }
+
+        static bool[] Mask(FrameSettings like)
+        {
+            var s = like.Clone();
+            s.EnvironmentDepth = EnvironmentDepthLevel.None;   // the whole quad, nothing hidden or faded
+            return WaterMask(s);
+        }
+
+        static float Median(IEnumerable<float> values)
+        {
+            var v = values.Where(x => !float.IsNaN(x)).OrderBy(x => x).ToList();
+            return v.Count == 0 ? float.NaN : v[v.Count / 2];
+        }
+
+        // ---- absorption: deeper water behind the surface shows more tint ----
+
+        // The water lifted above the floor, so the room lies behind it at a depth that grows towards its far edge
+        // (the view ray crosses the gap ever more obliquely). Returns the problems, and the medians it saw.
+        static List<string> AbsorptionProblems(Dictionary<string, float[]> waterOverrides, out string seen)
+        {
+            var problems = new List<string>();
+            var renderer = Shared;
+            Vector3 centre = renderer.Scene.WaterCentre;
+            renderer.Scene.WaterCentre = centre + new Vector3(0f, 0.1f, 0f);
+            try
+            {
+                var none = Tint(EnvironmentDepthLevel.None);
+                var depth = Tint(EnvironmentDepthLevel.DepthTexture);
+                foreach (var kv in waterOverrides) none.Water[kv.Key] = depth.Water[kv.Key] = kv.Value;
+                bool[] mask = Mask(none);
+                int width = none.Width;
+                var rows = Enumerable.Range(0, mask.Length).Where(i => mask[i]).Select(i => i / width).ToList();
+                int top = rows.Min(), bottom = rows.Max(), third = (bottom - top) / 3;
+                float[] without = TintShare(none, mask), with = TintShare(depth, mask);
+                IEnumerable<float> Rows(float[] share, int from, int to) => Enumerable.Range(0, mask.Length).Where(i => i / width >= from && i / width <= to).Select(i => share[i]);
+                float plain = Median(without), all = Median(with);
+                float far = Median(Rows(with, top, top + third)), near = Median(Rows(with, bottom - third, bottom));
+                seen = $"without depth {plain:0.000}, with depth {all:0.000} (far third {far:0.000}, near third {near:0.000})";
+
+                // The estimate itself: without depth the tint covers exactly _WaterColor's alpha.
+                if (Math.Abs(plain - DefaultCover) > 0.03f) problems.Add($"without depth the tint's share is {plain:0.000}, not the material's {DefaultCover}: the estimate is off");
+                if (!(all > plain + 0.1f)) problems.Add($"with 10 cm of room behind the water the tint's share ({all:0.000}) is not clearly above the paper's ({plain:0.000})");
+                if (!(far > near + 0.05f)) problems.Add($"the tint does not grow where more water lies behind it: far third {far:0.000}, near third {near:0.000}");
+            }
+            finally
+            {
+                renderer.Scene.WaterCentre = centre;
+            }
+            return problems;
+        }
+
+        [Test]
+        public void DeeperWaterBehindTheSurfaceShowsMoreTint()
+        {
+            var problems = AbsorptionProblems(new Dictionary<string, float[]>(), out string seen);
+            Assert.That(problems, Is.Empty, seen);
+            TestContext.WriteLine(seen);
+        }
+
+        [Test]
+        public void AWaterThatAbsorbsNothingIsCaught()
+        {
+            var problems = AbsorptionProblems(new Dictionary<string, float[]> { ["_Absorption"] = new[] { 0f } }, out string seen);
+            Assert.That(problems, Has.Some.Contain("not clearly above"), seen);
+        }
+
+        // ---- the soft edge where a real object rises through the water ----
+
+        // On the floor, where the hand lies and its arm rises towards the camera: the water's visibility per pixel
+        // (its tint share against the share without depth): 0 hidden by the real arm, 1 over the floor, between
+        // them where the water fades.
+        static (int hidden, int fading, int full) Visibility(EnvironmentDepthLevel level)
+        {
+            var none = Tint(EnvironmentDepthLevel.None);
+            bool[] mask = Mask(none);
+            float[] reference = TintShare(none, mask);
+            var s = Tint(level);
+            float[] share = TintShare(s, mask);
+            int hidden = 0, fading = 0, full = 0;
+            for (int i = 0; i < mask.Length; i++)
+            {
+                if (float.IsNaN(share[i]) || float.IsNaN(reference[i]) || reference[i] < 0.1f) continue;
+                float v = share[i] / reference[i];
+                if (v < 0.1f) hidden++;
+                else if (v > 0.15f && v < 0.85f) fading++;
+                else if (v > 0.9f) full++;
+            }
+            return (hidden, fading, full);
+        }
+
+        [Test]
+        public void TheWaterFadesSoftlyWhereTheHandRisesThroughItInsteadOfBeingCut()
+        {
+            var soft = Visibility(EnvironmentDepthLevel.DepthTexture);
+            // Occlusion alone (no depth texture): the pulled depth test hides the arm, with a hard edge.
+            var cut = Visibility(EnvironmentDepthLevel.DepthBuffer);
+            string seen = $"depth texture: {soft}, depth buffer only: {cut} (hidden, fading, full)";
+            TestContext.WriteLine(seen);
+            Assert.That(soft.hidden, Is.GreaterThan(50), "the real arm in front of the water hides it: " + seen);
+            Assert.That(cut.hidden, Is.GreaterThan(50), "occlusion hides the arm with the depth buffer alone too: " + seen);
+            Assert.That(soft.full, Is.GreaterThan(soft.hidden * 5), "the floor the water lies on does not hide it: " + seen);
+            Assert.That(cut.full, Is.GreaterThan(cut.hidden * 5), "nor with the depth buffer alone (the pulled test): " + seen);
+            Assert.That(soft.fading, Is.GreaterThan(20), "a soft band around the hand: " + seen);
+            Assert.That(soft.fading, Is.GreaterThan(cut.fading * 3 + 5), "the depth test alone cuts the water where the soft edge fades it: " + seen);
+        }
+    }
+}
