@@ -98,7 +98,7 @@ namespace SailingPlus.ARWater.Editor
         }
 
         // What ARWaterDepth will read on its camera, from the objects as they are in the Editor (no session runs).
-        static WaterDepthInputs DepthSetup(ARWaterDepth depth, UniversalRenderPipelineAsset pipeline)
+        internal static WaterDepthInputs DepthSetup(ARWaterDepth depth, UniversalRenderPipelineAsset pipeline)
         {
             var d = new WaterDepthInputs();
             AROcclusionManager manager = depth.occlusionManager != null ? depth.occlusionManager : depth.GetComponent<AROcclusionManager>();
