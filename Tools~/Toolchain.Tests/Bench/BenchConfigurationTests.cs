@@ -20,10 +20,11 @@ namespace SailingPlus.ARWater.Tools.Tests.Bench
             ["low"] = (new[] { "_DISTORTION", "_REFRACTION", "_REFLECTION_ANALYTIC" }, null, false),
             ["refr-refl"] = (new[] { "_REFRACTION", "_REFLECTION_PLANAR" }, null, true),
             ["refr-refl-dist"] = (new[] { "_DISTORTION", "_REFRACTION", "_REFLECTION_PLANAR" }, null, true),
+            ["depth"] = (new[] { "_DISTORTION", "_REFRACTION", "_REFLECTION_PLANAR", "_DEPTH" }, new[] { "_DISTORTION", "_CAUSTICS" }, true),
         };
 
         [Test]
-        public void TheConfigurationsAreThePaperRowsTheFullStackTheLowTierAndTheDistortionPair()
+        public void TheConfigurationsAreThePaperRowsTheFullStackTheLowTierTheDistortionPairAndTheDepthTier()
         {
             Assert.That(BenchConfiguration.All.Select(c => c.Id), Is.EquivalentTo(s_Expected.Keys));
             Assert.That(BenchConfiguration.All.Select(c => c.Id).Distinct().Count(), Is.EqualTo(BenchConfiguration.All.Count), "ids are unique");
@@ -88,6 +89,22 @@ namespace SailingPlus.ARWater.Tools.Tests.Bench
             Assert.That((off.ReflectionPass, off.CausticsKeywords), Is.EqualTo((on.ReflectionPass, on.CausticsKeywords)));
         }
 
+        // The depth tier is the full stack on a phone with depth: _DEPTH on the water and nothing else changed.
+        [Test]
+        public void TheDepthConfigurationIsTheFullStackWithTheDepthTier()
+        {
+            var all = BenchConfiguration.Find("all");
+            var depth = BenchConfiguration.Find("depth");
+            Assert.That(depth.Depth, Is.True);
+            Assert.That(BenchConfiguration.All.Where(c => c.Depth).Select(c => c.Id), Is.EqualTo(new[] { "depth" }), "the only one");
+            Assert.That(depth.WaterKeywords.Except(all.WaterKeywords), Is.EqualTo(new[] { "_DEPTH" }));
+            Assert.That(all.WaterKeywords.Except(depth.WaterKeywords), Is.Empty);
+            Assert.That((depth.ReflectionPass, depth.CausticsKeywords), Is.EqualTo((all.ReflectionPass, all.CausticsKeywords)));
+            Assert.That(depth.EffectsText, Is.EqualTo(all.EffectsText + " + depth tier"));
+            Assert.That(depth.PaperRow, Is.Null, "not in the paper");
+            Assert.That(PerformanceMarkdown.ConfigurationTable(new BenchResult()), Does.Contain("(added: the depth tier)"));
+        }
+
         [Test]
         public void ShadersOfNamesTheCausticsPlaneOnlyWithCausticsAndTheBackgroundPlaneOnlyWithTheReflectionPass()
         {
@@ -104,12 +121,13 @@ namespace SailingPlus.ARWater.Tools.Tests.Bench
         [Test]
         public void TheBaseShaderSamplesNothingAndTheFullStackHitsTheSampleBudget()
         {
-            var costs = ShaderCosts.Measure(new[] { BenchConfiguration.Base, BenchConfiguration.Find("all"), BenchConfiguration.Find("distortion") }, null);
+            var costs = ShaderCosts.Measure(new[] { BenchConfiguration.Base, BenchConfiguration.Find("all"), BenchConfiguration.Find("distortion"), BenchConfiguration.Find("depth") }, null);
             int Samples(string id, string role) => costs.Single(s => s.Configuration.Id == id && s.Role == role).Spirv.TextureSamples;
             Assert.That(Samples("base", ShaderCosts.WaterRole), Is.EqualTo(0));
             Assert.That(Samples("all", ShaderCosts.WaterRole), Is.EqualTo(5), "flow 1, normal 2, refraction 1, reflection 1");
             Assert.That(Samples("all", ShaderCosts.CausticsRole), Is.EqualTo(4), "flow 1, normal 2, sun 1");
             Assert.That(Samples("distortion", ShaderCosts.WaterRole), Is.EqualTo(3), "flow 1, normal 2: the glint reads the normals in every variant");
+            Assert.That(Samples("depth", ShaderCosts.WaterRole), Is.EqualTo(6), "and URP's depth texture: the depth tier's budget");
             Assert.That(costs.All(s => s.Adreno == null), "no Adreno compiler given, no Adreno statistics");
         }
 

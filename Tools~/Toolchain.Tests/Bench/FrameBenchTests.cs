@@ -25,6 +25,7 @@ namespace SailingPlus.ARWater.Tools.Tests.Bench
                 Assert.That(e.Caustics, Is.EqualTo(c.CausticsKeywords != null), c.Id);
                 var s = FrameBench.SettingsOf(c, 1080, 2400, 0.5);
                 Assert.That((s.Width, s.Height, s.Time, s.OpaqueTexture), Is.EqualTo((1080, 2400, 0.5, true)), "URP's opaque texture on: no _REFRACTION_FEED");
+                Assert.That(s.EnvironmentDepth, Is.EqualTo(c.WaterKeywords.Contains("_DEPTH") ? SailingPlus.ARWater.EnvironmentDepthLevel.DepthTexture : SailingPlus.ARWater.EnvironmentDepthLevel.None), c.Id);
             }
         }
 
@@ -42,6 +43,8 @@ namespace SailingPlus.ARWater.Tools.Tests.Bench
         [TestCase("planar reflection (mirrored camera)", true)]
         [TestCase("final blit", true)]
         [TestCase("camera image (simulated phone camera)", false)]
+        [TestCase("camera image (simulated phone depth)", false)]
+        [TestCase("depth texture copy", true)]
         [TestCase("readback", false)]
         [TestCase("caustics layer (capture)", false)]
         [TestCase("something new", null)]
@@ -67,6 +70,12 @@ namespace SailingPlus.ARWater.Tools.Tests.Bench
             Assert.That((frame.Reflection.Width, frame.Reflection.Height), Is.EqualTo((32, 64)), "half width, half height");
             long covered = FrameBench.CoveredPixels(frame.Reflection);
             Assert.That(covered, Is.GreaterThan(0).And.LessThanOrEqualTo(32 * 64));
+
+            // The depth tier adds URP's depth copy, which a phone runs, and the simulated depth image, which it does not.
+            var depth = renderer.Render(FrameBench.SettingsOf(BenchConfiguration.Find("depth"), 64, 128, 1.0));
+            Assert.That(depth.Timings.Where(t => FrameBench.IsPhoneWork(t.Pass) == null).Select(t => t.Pass), Is.Empty, "passes the bench does not know");
+            Assert.That(depth.Timings.Where(t => FrameBench.IsPhoneWork(t.Pass) == true).Select(t => t.Pass), Does.Contain("depth texture copy"));
+            Assert.That(frame.Timings.Select(t => t.Pass), Has.None.EqualTo("depth texture copy"), "only with the depth tier");
         }
     }
 }

@@ -28,9 +28,12 @@ namespace SailingPlus.ARWater.Tools.Bench
         public bool Refraction { get; }
         public BenchReflection Reflection { get; }
         public bool Caustics { get; }
+        // The optional depth tier (not in the paper): a phone whose depth reaches URP's depth texture (ARWaterDepth's
+        // DepthTexture level): _DEPTH on the water, the depth texture copied after the opaques.
+        public bool Depth { get; }
 
         public BenchConfiguration(string id, string label, string paperRow, bool supplementary,
-            bool distortion, bool refraction, BenchReflection reflection, bool caustics)
+            bool distortion, bool refraction, BenchReflection reflection, bool caustics, bool depth = false)
         {
             Id = id;
             Label = label;
@@ -40,6 +43,7 @@ namespace SailingPlus.ARWater.Tools.Bench
             Refraction = refraction;
             Reflection = reflection;
             Caustics = caustics;
+            Depth = depth;
         }
 
         // The planar tier renders the mirrored scene with a second camera first; the analytic tier does not.
@@ -59,6 +63,7 @@ namespace SailingPlus.ARWater.Tools.Bench
                     BenchReflection.Analytic => "_REFLECTION_ANALYTIC",
                     _ => "_REFLECTION_OFF",
                 });
+                if (Depth) k.Add("_DEPTH");
                 return k;
             }
         }
@@ -78,6 +83,7 @@ namespace SailingPlus.ARWater.Tools.Bench
                 if (Refraction) on.Add("refraction");
                 if (Reflection != BenchReflection.Off) on.Add(Reflection.ToString().ToLowerInvariant() + " reflection");
                 if (Caustics) on.Add("caustics");
+                if (Depth) on.Add("depth tier");
                 return on.Count == 0 ? "no effects" : string.Join(" + ", on);
             }
         }
@@ -86,9 +92,9 @@ namespace SailingPlus.ARWater.Tools.Bench
 
         public const string BaseId = "base";
 
-        // The paper's configurations (section 4, Table 1 rows and the full stack), the low quality tier, and two
-        // rows that measure distortion where refraction and reflection read the normals too ("distortion" alone
-        // measures the flow and the main light's glint, the only other reader).
+        // The paper's configurations (section 4, Table 1 rows and the full stack), the low quality tier, two rows
+        // that measure distortion where refraction and reflection read the normals too ("distortion" alone measures
+        // the flow and the main light's glint, the only other reader), and the full stack with the depth tier.
         public static readonly IReadOnlyList<BenchConfiguration> All = new[]
         {
             new BenchConfiguration(BaseId, "Base shader (no effects)", null, false, false, false, BenchReflection.Off, false),
@@ -101,6 +107,8 @@ namespace SailingPlus.ARWater.Tools.Bench
             new BenchConfiguration("low", "Low tier (analytic background reflection, no second camera)", null, false, true, true, BenchReflection.Analytic, false),
             new BenchConfiguration("refr-refl", "Refraction + reflection, no distortion", null, true, false, true, BenchReflection.Planar, false),
             new BenchConfiguration("refr-refl-dist", "Refraction + reflection + distortion", null, true, true, true, BenchReflection.Planar, false),
+            // All effects on a phone with depth: what the depth tier adds (its depth sample and math, URP's depth copy).
+            new BenchConfiguration("depth", "All effects with the depth tier (the phone's depth in URP's depth texture)", null, false, true, true, BenchReflection.Planar, true, depth: true),
         };
 
         public static BenchConfiguration Base => Find(BaseId);

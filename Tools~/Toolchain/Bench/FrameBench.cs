@@ -16,7 +16,7 @@ namespace SailingPlus.ARWater.Tools.Bench
         // The passes of FrameResult.Timings that the phone runs each frame (URP and the package's components) ...
         public static readonly IReadOnlyList<string> PhonePassPrefixes = new[]
         {
-            "camera feed copy", "planar reflection", "background + opaques + caustics", "opaque texture copy", "water", "final blit",
+            "camera feed copy", "planar reflection", "background + opaques + caustics", "depth texture copy", "opaque texture copy", "water", "final blit",
         };
 
         // ... and those it does not: the preview simulates the phone camera (ARCore delivers that image), renders
@@ -60,6 +60,7 @@ namespace SailingPlus.ARWater.Tools.Bench
             // The simulated phone camera is not timed; rendering it at 1x instead of 2x only saves bench time.
             CameraSupersampling = 1,
             Capture = Captures.Frame,
+            EnvironmentDepth = c.Depth ? EnvironmentDepthLevel.DepthTexture : EnvironmentDepthLevel.None,
         };
 
         // Pixels of a reflection capture the pass wrote: the target is cleared to alpha 0, every shader drawn
@@ -95,8 +96,9 @@ namespace SailingPlus.ARWater.Tools.Bench
                                       "with the package's component and material defaults, the flow advancing 1/30 s per frame; the " +
                                       "configurations take turns frame by frame, so a busier stretch of the shared machine falls on all alike. " +
                                       "Frame time = the sum of the preview's passes a phone runs (camera feed copy, planar reflection, " +
-                                      "background + opaques + caustics, opaque texture copy, water, final blit), each submitted and waited " +
-                                      "for on its own, as wall-clock time; the simulated phone camera image and the readbacks are left out. " +
+                                      "background + opaques + caustics, depth texture copy with the depth tier, opaque texture copy, water, " +
+                                      "final blit), each submitted and waited for on its own, as wall-clock time; the simulated phone camera " +
+                                      "image and depth image and the readbacks are left out. " +
                                       $"lavapipe rasterises with {(string.IsNullOrEmpty(threads) ? "its default thread count (one per core)" : "LP_NUM_THREADS=" + threads + " threads")}.";
                 var configurations = result.Configurations;
                 var frames = configurations.ToDictionary(c => c.Id, _ => new List<double>());

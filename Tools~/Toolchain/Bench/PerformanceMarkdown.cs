@@ -247,7 +247,7 @@ namespace SailingPlus.ARWater.Tools.Bench
         {
             var t = new MarkdownTable("configuration", "what", "effects", "paper row", "water keywords", "caustics keywords", "reflection pass");
             foreach (var c in r.Configurations)
-                t.Add($"`{c.Id}`", c.Label, c.EffectsText, c.PaperRow ?? (c.Supplementary ? "(added: distortion in context)" : None),
+                t.Add($"`{c.Id}`", c.Label, c.EffectsText, c.PaperRow ?? (c.Depth ? "(added: the depth tier)" : c.Supplementary ? "(added: distortion in context)" : None),
                     string.Join(" ", c.WaterKeywords), c.CausticsKeywords == null ? "(not drawn)" : string.Join(" ", c.CausticsKeywords),
                     c.ReflectionPass ? "yes (second camera)" : "no");
             return t.ToString();
