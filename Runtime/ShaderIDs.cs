@@ -46,6 +46,9 @@ namespace SailingPlus.ARWater
         // Globals.
         public static readonly int CameraFeedTex = Shader.PropertyToID("_ARWaterCameraFeedTex");
 
+        // AR Foundation's camera background material (ARCameraBackground.material): the camera image it draws.
+        public static readonly int ARBackgroundMainTex = Shader.PropertyToID("_MainTex");
+
         // Material keywords (local).
         public const string KeywordDistortion = "_DISTORTION";
         public const string KeywordRefraction = "_REFRACTION";

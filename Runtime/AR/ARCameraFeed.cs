@@ -29,8 +29,6 @@ namespace SailingPlus.ARWater.AR
         // Whether this frame's image was copied.
         public bool isCopying => _copying;
 
-        static readonly int s_MainTex = Shader.PropertyToID("_MainTex");
-
         Camera _camera;
         ARCameraBackground _background;
         ARCameraManager _manager;
@@ -78,7 +76,7 @@ namespace SailingPlus.ARWater.AR
             if (_report.Changed((int)_problems))
                 _report.Report((int)_problems, CameraFeedRules.Describe(_problems), this);
 
-            Texture source = material != null && material.HasProperty(s_MainTex) ? material.GetTexture(s_MainTex) : null;
+            Texture source = material != null && material.HasProperty(ShaderIDs.ARBackgroundMainTex) ? material.GetTexture(ShaderIDs.ARBackgroundMainTex) : null;
             _copying = CameraFeedRules.CanCopy(_problems, _background.backgroundRenderingEnabled, material != null, source != null);
             if (!_copying)
             {

@@ -13,12 +13,14 @@ namespace SailingPlus.ARWater.Tests
     public class LeakTests
     {
         WaterScene _scene;
+        readonly TestPipeline _pipeline = new TestPipeline();
 
         [TearDown]
         public void TearDown()
         {
             _scene?.Destroy();
             _scene = null;
+            _pipeline.Restore();
         }
 
         static int Count<T>() where T : Object => Resources.FindObjectsOfTypeAll<T>().Length;
@@ -26,8 +28,8 @@ namespace SailingPlus.ARWater.Tests
         [UnityTest]
         public IEnumerator EnablingAndDisabling100TimesLeaksNoTextureCameraMaterialOrMesh()
         {
-            if (!(GraphicsSettings.currentRenderPipeline is UniversalRenderPipelineAsset))
-                Assert.Ignore("URP is not the active render pipeline of the test project.");
+            if (!_pipeline.Activate())
+                Assert.Ignore("URP could not be made the active render pipeline (a player build of the tests).");
             Shader shader = WaterScene.LoadWaterShader();
             if (shader == null) Assert.Ignore("The water shader is not in the project (" + WaterScene.WaterShaderPath + ").");
 

@@ -16,14 +16,15 @@ namespace SailingPlus.ARWater.Tests
         bool _invertCulling;
         WaterScene _scene;
         Shader _shader;
+        readonly TestPipeline _pipeline = new TestPipeline();
 
         [SetUp]
         public void SetUp()
         {
             _fog = RenderSettings.fog;
             _invertCulling = GL.invertCulling;
-            if (!(GraphicsSettings.currentRenderPipeline is UniversalRenderPipelineAsset))
-                Assert.Ignore("URP is not the active render pipeline of the test project.");
+            if (!_pipeline.Activate())
+                Assert.Ignore("URP could not be made the active render pipeline (a player build of the tests).");
             _shader = WaterScene.LoadWaterShader();
             if (_shader == null) Assert.Ignore("The water shader is not in the project (" + WaterScene.WaterShaderPath + ").");
         }
@@ -33,6 +34,7 @@ namespace SailingPlus.ARWater.Tests
         {
             _scene?.Destroy();
             _scene = null;
+            _pipeline.Restore();
             RenderSettings.fog = _fog;
             GL.invertCulling = _invertCulling;
         }

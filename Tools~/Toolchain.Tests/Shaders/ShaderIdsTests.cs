@@ -40,6 +40,9 @@ namespace SailingPlus.ARWater.Tools.Tests.Shaders
             return globals;
         }
 
+        // Properties of other packages' shaders that the package reads: AR Foundation's camera background material.
+        static readonly string[] ExternalProperties = { "_MainTex" };
+
         [Test]
         public void EveryShaderIdExistsInTheShaders()
         {
@@ -47,6 +50,7 @@ namespace SailingPlus.ARWater.Tools.Tests.Shaders
             var shaders = ShaderCompiler.LoadPackageShaders();
             var known = new HashSet<string>(shaders.SelectMany(s => s.Properties).Select(p => p.Name));
             known.UnionWith(DeclaredGlobals());
+            known.UnionWith(ExternalProperties);
             var shaderKeywords = new HashSet<string>(shaders.SelectMany(s => s.AllPasses()).SelectMany(p => p.KeywordDirectives).SelectMany(d => d.Keywords()));
             Assert.That(ids.Where(id => !known.Contains(id)), Is.Empty, "IDs in ShaderIDs.cs that no shader declares");
             Assert.That(keywords.Where(k => !shaderKeywords.Contains(k)), Is.Empty, "keywords in ShaderIDs.cs that no shader has");
@@ -86,6 +90,20 @@ namespace SailingPlus.ARWater.Tools.Tests.Shaders
             foreach (var shader in ShaderCompiler.LoadPackageShaders())
                 foreach (var p in shader.Properties.Where(p => p.Doc.Contains("not set from C#")))
                     Assert.That(ids, Does.Not.Contain(p.Name), $"{shader.DisplayPath}: {p.Name} says it is not set from C#, but ShaderIDs.cs has it");
+        }
+
+        // One static class caches every property ID: no Shader.PropertyToID anywhere else in the package's C#.
+        [Test]
+        public void PropertyIdsAreCachedOnlyInShaderIds()
+        {
+            var elsewhere = new List<string>();
+            foreach (string folder in new[] { "Runtime", "Editor", "Samples~" })
+                foreach (string file in Directory.GetFiles(Path.Combine(RepoPaths.Root, folder), "*.cs", SearchOption.AllDirectories))
+                {
+                    if (Path.GetFileName(file) == "ShaderIDs.cs") continue;
+                    if (File.ReadAllText(file).Contains("PropertyToID(", StringComparison.Ordinal)) elsewhere.Add(file);
+                }
+            Assert.That(elsewhere, Is.Empty, "Shader.PropertyToID outside Runtime/ShaderIDs.cs");
         }
     }
 }

@@ -213,5 +213,28 @@ exit 0
             p.WaitForExit();
             return new Result(p.ExitCode, stdout + stderr.Result);
         }
+
+        // The host project is created with -createProject (the Built-in pipeline) and gets only the package
+        // manifest, so a Play Mode test that renders must make URP active itself (Tests/PlayMode/TestPipeline.cs),
+        // or it would be ignored and the run would still pass.
+        [Test]
+        public void PlayModeTestsThatRenderActivateUrpThemselves()
+        {
+            string folder = Path.Combine(RepoPaths.Root, "Tests", "PlayMode");
+            var rendering = Directory.GetFiles(folder, "*.cs")
+                .Where(f => File.ReadAllText(f).Contains("WaterScene.Create(", StringComparison.Ordinal)).ToList();
+            Assert.That(rendering, Is.Not.Empty);
+            foreach (string file in rendering)
+            {
+                string text = File.ReadAllText(file);
+                Assert.That(text, Does.Contain("new TestPipeline()"), file);
+                Assert.That(text, Does.Contain(".Activate()"), file);
+                Assert.That(text, Does.Contain(".Restore()"), file);
+                Assert.That(text, Does.Not.Contain("GraphicsSettings.currentRenderPipeline is UniversalRenderPipelineAsset"), file + " ignores its tests where URP is not already active");
+            }
+            string pipeline = File.ReadAllText(Path.Combine(folder, "TestPipeline.cs"));
+            Assert.That(pipeline, Does.Contain("GraphicsSettings.defaultRenderPipeline = _savedDefault"));
+            Assert.That(pipeline, Does.Contain("QualitySettings.renderPipeline = _savedQuality"));
+        }
     }
 }
