@@ -34,7 +34,7 @@ namespace SailingPlus.ARWater.Editor
                 template != null && template.GetTexture(ShaderIDs.NormalMap) != null,
                 water.size, t.position, t.up,
                 GraphicsSettings.currentRenderPipeline is UniversalRenderPipelineAsset,
-                reflection != null && reflection.enabled);
+                water.quality, water.reflection, reflection != null && reflection.enabled);
         }
 
         static string Summary(WaterEffects effects, RefractionSource? source)

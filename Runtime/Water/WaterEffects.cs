@@ -31,13 +31,17 @@ namespace SailingPlus.ARWater
 
         public const float MediumReflectionScale = 0.5f;
 
+        // The reflection the quality tier allows for the one asked for: Low has no second camera.
+        public static ReflectionMode TierReflection(WaterQuality quality, ReflectionMode reflection)
+            => quality == WaterQuality.Low && reflection == ReflectionMode.Planar ? ReflectionMode.Analytic : reflection;
+
         public static WaterEffects Resolve(WaterQuality quality, WaterEffectToggles toggles, WaterProblems problems)
         {
             var effects = new WaterEffects
             {
                 distortion = toggles.distortion,
                 refraction = toggles.refraction,
-                reflection = toggles.reflection,
+                reflection = TierReflection(quality, toggles.reflection),
                 caustics = toggles.caustics,
                 maximumReflectionScale = 1f,
             };
@@ -45,7 +49,6 @@ namespace SailingPlus.ARWater
             switch (quality)
             {
                 case WaterQuality.Low:
-                    if (effects.reflection == ReflectionMode.Planar) effects.reflection = ReflectionMode.Analytic;
                     effects.caustics = false;
                     break;
                 case WaterQuality.Medium:

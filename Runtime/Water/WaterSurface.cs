@@ -122,6 +122,7 @@ namespace SailingPlus.ARWater
             if (_shaderVariants != null && !_shaderVariants.isWarmedUp) _shaderVariants.WarmUp();
             _onBeginCameraRendering ??= OnBeginCameraRendering;
             RenderPipelineManager.beginCameraRendering += _onBeginCameraRendering;
+            // No report yet: a PlanarReflection on this object may enable after the water and register only then.
             Refresh();
         }
 
@@ -141,6 +142,9 @@ namespace SailingPlus.ARWater
         void LateUpdate()
         {
             Refresh();
+            // Every component enabled with the water has registered by the first LateUpdate.
+            if (_problemReport.Changed((int)_problems))
+                _problemReport.Report((int)_problems, WaterValidation.Describe(_problems), this);
             if (!isReady) return;
             _instance.SetVector(ShaderIDs.FlowPhase, FlowBlock.Phase(Time.timeAsDouble, _instance));
             flowUpdated?.Invoke(this);
@@ -169,11 +173,10 @@ namespace SailingPlus.ARWater
 
             Transform t = transform;
             WaterProblems problems = WaterValidation.Validate(_template != null, _hasFlowMap, _hasNormalMap, _size,
-                t.position, t.up, GraphicsSettings.currentRenderPipeline is UniversalRenderPipelineAsset, _planarReflections > 0);
+                t.position, t.up, GraphicsSettings.currentRenderPipeline is UniversalRenderPipelineAsset,
+                _quality, _reflection, _planarReflections > 0);
             if (problems != _problems) _dirty = true;
             _problems = problems;
-            if (_problemReport.Changed((int)problems))
-                _problemReport.Report((int)problems, WaterValidation.Describe(problems), this);
 
             if (!_dirty) return;
             _dirty = false;

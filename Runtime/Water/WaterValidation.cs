@@ -36,8 +36,11 @@ namespace SailingPlus.ARWater
 
         public static bool IsValidSize(Vector2 size) => IsFinite(size.x) && IsFinite(size.y) && size.x > 0f && size.y > 0f;
 
+        // A missing PlanarReflection is a problem only where the water would render the planar tier: the toggle
+        // asks for Planar and the quality tier allows it (WaterEffects.TierReflection).
         public static WaterProblems Validate(bool hasMaterial, bool hasFlowMap, bool hasNormalMap, Vector2 size,
-            Vector3 position, Vector3 up, bool universalPipeline, bool hasPlanarReflection)
+            Vector3 position, Vector3 up, bool universalPipeline, WaterQuality quality, ReflectionMode reflection,
+            bool hasPlanarReflection)
         {
             var problems = WaterProblems.None;
             if (!hasMaterial) problems |= WaterProblems.MissingMaterial;
@@ -51,7 +54,8 @@ namespace SailingPlus.ARWater
             if (!IsFinite(position) || upLength < 1e-6f) problems |= WaterProblems.InvalidTransform;
             else if (!PlanarReflectionMath.IsHorizontal(up, HorizontalToleranceDegrees)) problems |= WaterProblems.NotHorizontal;
             if (!universalPipeline) problems |= WaterProblems.PipelineNotUniversal;
-            if (!hasPlanarReflection) problems |= WaterProblems.MissingPlanarReflection;
+            if (!hasPlanarReflection && WaterEffects.TierReflection(quality, reflection) == ReflectionMode.Planar)
+                problems |= WaterProblems.MissingPlanarReflection;
             return problems;
         }
 

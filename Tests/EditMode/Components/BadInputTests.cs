@@ -7,8 +7,9 @@ namespace SailingPlus.ARWater.Tests
     public class BadInputTests
     {
         static WaterProblems Validate(Vector2 size, Vector3 position, Vector3 up, bool material = true, bool flow = true,
-            bool normal = true, bool urp = true, bool planar = true)
-            => WaterValidation.Validate(material, flow, normal, size, position, up, urp, planar);
+            bool normal = true, bool urp = true, bool planar = true, WaterQuality quality = WaterQuality.High,
+            ReflectionMode reflection = ReflectionMode.Planar)
+            => WaterValidation.Validate(material, flow, normal, size, position, up, urp, quality, reflection, planar);
 
         static readonly WaterEffectToggles s_All = new WaterEffectToggles(true, true, ReflectionMode.Planar, true);
 
@@ -88,6 +89,40 @@ namespace SailingPlus.ARWater.Tests
             WaterProblems noReflection = Validate(Vector2.one, Vector3.zero, Vector3.up, planar: false);
             Assert.That(noReflection, Is.EqualTo(WaterProblems.MissingPlanarReflection));
             Assert.That(WaterEffects.Resolve(WaterQuality.High, s_All, noReflection).reflection, Is.EqualTo(ReflectionMode.Analytic));
+        }
+
+        [TestCase(WaterQuality.High, ReflectionMode.Analytic)]
+        [TestCase(WaterQuality.High, ReflectionMode.Off)]
+        [TestCase(WaterQuality.Medium, ReflectionMode.Analytic)]
+        [TestCase(WaterQuality.Low, ReflectionMode.Planar)]
+        [TestCase(WaterQuality.Low, ReflectionMode.Off)]
+        public void WithoutThePlanarTierAMissingPlanarReflectionIsNoProblem(WaterQuality quality, ReflectionMode reflection)
+        {
+            WaterProblems p = Validate(Vector2.one, Vector3.zero, Vector3.up, planar: false, quality: quality, reflection: reflection);
+            Assert.That(p, Is.EqualTo(WaterProblems.None));
+            Assert.That(WaterValidation.Describe(p), Is.Empty);
+            var toggles = new WaterEffectToggles(true, true, reflection, true);
+            Assert.That(WaterEffects.Resolve(quality, toggles, p).reflection, Is.EqualTo(WaterEffects.TierReflection(quality, reflection)));
+        }
+
+        [TestCase(WaterQuality.High)]
+        [TestCase(WaterQuality.Medium)]
+        public void ThePlanarTierWithoutAPlanarReflectionStillWarns(WaterQuality quality)
+        {
+            WaterProblems p = Validate(Vector2.one, Vector3.zero, Vector3.up, planar: false, quality: quality);
+            Assert.That(p, Is.EqualTo(WaterProblems.MissingPlanarReflection));
+            Assert.That(WaterValidation.Describe(p), Does.Contain("PlanarReflection"));
+            Assert.That(WaterEffects.Resolve(quality, s_All, p).reflection, Is.EqualTo(ReflectionMode.Analytic));
+        }
+
+        [Test]
+        public void TheTierCapsOnlyPlanarOnLow()
+        {
+            Assert.That(WaterEffects.TierReflection(WaterQuality.Low, ReflectionMode.Planar), Is.EqualTo(ReflectionMode.Analytic));
+            Assert.That(WaterEffects.TierReflection(WaterQuality.Medium, ReflectionMode.Planar), Is.EqualTo(ReflectionMode.Planar));
+            Assert.That(WaterEffects.TierReflection(WaterQuality.High, ReflectionMode.Planar), Is.EqualTo(ReflectionMode.Planar));
+            Assert.That(WaterEffects.TierReflection(WaterQuality.Low, ReflectionMode.Off), Is.EqualTo(ReflectionMode.Off));
+            Assert.That(WaterEffects.TierReflection(WaterQuality.Low, ReflectionMode.Analytic), Is.EqualTo(ReflectionMode.Analytic));
         }
 
         [Test]
