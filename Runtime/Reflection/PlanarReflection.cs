@@ -73,6 +73,7 @@ namespace SailingPlus.ARWater
         float _backgroundMinimumSize = DefaultBackgroundMinimumSize;
         ReflectionDecision _lastDecision;
         ProblemReport _matrixReport;
+        Camera _matrixFailedCamera;
         ProblemReport _rendererReport;
         Action<ScriptableRenderContext, Camera> _onBeginCameraRendering;
 
@@ -101,6 +102,7 @@ namespace SailingPlus.ARWater
             _targets.ReleaseAll();
             ReleaseCamera();
             _matrixReport.Reset();
+            _matrixFailedCamera = null;
             _rendererReport.Reset();
             _lastDecision = ReflectionDecision.Ignore;
         }
@@ -160,8 +162,16 @@ namespace SailingPlus.ARWater
                 && !ReflectionSetup.TryCompute(view, projection, _water.center, _water.up, _clipPlaneOffset, out reflected))
                 decision = ReflectionDecision.SkipInvalidMatrices;
             _lastDecision = decision;
-            if (decision == ReflectionDecision.SkipInvalidMatrices && _matrixReport.Changed(1))
-                _matrixReport.Report(1, "No mirror view for camera '" + camera.name + "' (its matrices are not finite, or it is right at the water): its reflection is black meanwhile.", this);
+            // A failed camera since destroyed counts as recovered: its warning must not silence the next camera's.
+            bool failedCamera = ReferenceEquals(camera, _matrixFailedCamera)
+                || (!ReferenceEquals(_matrixFailedCamera, null) && _matrixFailedCamera == null);
+            int matrixReport = ReflectionRules.MatrixReportValue(decision, failedCamera);
+            if (matrixReport >= 0 && _matrixReport.Changed(matrixReport))
+            {
+                _matrixReport.Report(matrixReport, matrixReport == 0 ? null
+                    : "No mirror view for camera '" + camera.name + "' (its matrices are not finite, or it is right at the water): its reflection is black meanwhile.", this);
+                _matrixFailedCamera = matrixReport == 1 ? camera : null;
+            }
             if (decision != ReflectionDecision.Render)
             {
                 // Nothing to mirror: a black reflection costs no pass (the same as clearing the texture).

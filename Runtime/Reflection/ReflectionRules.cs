@@ -40,6 +40,15 @@ namespace SailingPlus.ARWater
             return ReflectionDecision.Render;
         }
 
+        // The value PlanarReflection's matrix warning reports for a decision, or -1 to leave the report as it is:
+        // 1 when the matrices failed; 0 (no message) when the camera that failed renders again, so its next failure
+        // logs once more. Another camera rendering fine does not re-arm it, or one bad camera would log every frame.
+        public static int MatrixReportValue(ReflectionDecision decision, bool isFailedCamera)
+        {
+            if (decision == ReflectionDecision.SkipInvalidMatrices) return 1;
+            return decision == ReflectionDecision.Render && isFailedCamera ? 0 : -1;
+        }
+
         // World position of a camera from its view matrix: the AR pose of this very frame, not the transform.
         public static Vector3 CameraPosition(Matrix4x4 worldToCamera) => worldToCamera.inverse.GetPosition();
 
