@@ -33,6 +33,7 @@ namespace SailingPlus.ARWater.AR
         Camera _camera;
         int _removedLayer = LayerRules.NoLayer;
         int _appliedLayer = LayerRules.NoLayer;
+        int _cameraLookupFrame;
         bool _dirty = true;
         BackgroundPlaneProblems _problems;
         ProblemReport _report;
@@ -65,7 +66,11 @@ namespace SailingPlus.ARWater.AR
 
         void LateUpdate()
         {
-            if (_dirty || gameObject.layer != _appliedLayer) Bind();
+            // Without a camera (an XR Origin spawned after this plane, or the bound one destroyed) the lookup is
+            // retried, throttled: each try searches the scene.
+            if (_dirty || gameObject.layer != _appliedLayer
+                || (_camera == null && BackgroundPlaneRules.ShouldLookUpCamera(Time.frameCount, _cameraLookupFrame)))
+                Bind();
             Check();
         }
 
@@ -73,7 +78,12 @@ namespace SailingPlus.ARWater.AR
         {
             _dirty = false;
             BindReflection(_reflection != null ? _reflection : GetComponentInParent<PlanarReflection>());
-            Camera camera = _mainCamera != null ? _mainCamera : FindMainCamera();
+            Camera camera = _mainCamera;
+            if (camera == null)
+            {
+                camera = FindMainCamera();
+                _cameraLookupFrame = Time.frameCount;
+            }
             if (camera != _camera)
             {
                 RestoreMainCameraMask();

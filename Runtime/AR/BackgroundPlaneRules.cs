@@ -39,6 +39,17 @@ namespace SailingPlus.ARWater.AR
             return problems;
         }
 
+        // Frames between two main-camera lookups while none is bound (an XR Origin or camera spawned after enable).
+        public const int CameraLookupInterval = 30;
+
+        // Whether to look for the main camera again this frame: every CameraLookupInterval frames since the last
+        // lookup, or at once when the frame count went backwards (it never does in a player; a domain reload may).
+        public static bool ShouldLookUpCamera(int frameCount, int lastLookupFrame, int interval = CameraLookupInterval)
+        {
+            int elapsed = frameCount - lastLookupFrame;
+            return elapsed < 0 || elapsed >= Math.Max(1, interval);
+        }
+
         // Whether the component may take the layer out of the main camera's mask.
         public static bool MayEditMainCameraMask(BackgroundPlaneProblems problems) => (problems & BackgroundPlaneProblems.UnsafeLayer) == 0;
 

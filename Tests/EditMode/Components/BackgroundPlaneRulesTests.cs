@@ -57,5 +57,37 @@ namespace SailingPlus.ARWater.Tests
             for (int bit = 0; bit < 7; bit++)
                 Assert.That(BackgroundPlaneRules.Describe((BackgroundPlaneProblems)(1 << bit)), Is.Not.Empty, "bit " + bit);
         }
+
+        [Test]
+        public void TheMainCameraLookupIsRetriedEveryIntervalFrames()
+        {
+            const int last = 100;
+            int interval = BackgroundPlaneRules.CameraLookupInterval;
+            Assert.That(interval, Is.GreaterThan(1));
+            Assert.That(BackgroundPlaneRules.ShouldLookUpCamera(last, last), Is.False);
+            Assert.That(BackgroundPlaneRules.ShouldLookUpCamera(last + 1, last), Is.False);
+            Assert.That(BackgroundPlaneRules.ShouldLookUpCamera(last + interval - 1, last), Is.False);
+            Assert.That(BackgroundPlaneRules.ShouldLookUpCamera(last + interval, last), Is.True);
+            Assert.That(BackgroundPlaneRules.ShouldLookUpCamera(last + 5 * interval, last), Is.True);
+
+            // Over a run of frames: one lookup per interval, not one per frame.
+            int lookups = 0, lastLookup = 0;
+            for (int frame = 1; frame <= 10 * interval; frame++)
+            {
+                if (!BackgroundPlaneRules.ShouldLookUpCamera(frame, lastLookup)) continue;
+                lookups++;
+                lastLookup = frame;
+            }
+            Assert.That(lookups, Is.EqualTo(10));
+        }
+
+        [Test]
+        public void TheLookupRunsAtOnceWhenTheFrameCountWentBackwardsOrTheIntervalIsBad()
+        {
+            Assert.That(BackgroundPlaneRules.ShouldLookUpCamera(3, 500), Is.True);
+            Assert.That(BackgroundPlaneRules.ShouldLookUpCamera(10, 10, interval: 0), Is.False);
+            Assert.That(BackgroundPlaneRules.ShouldLookUpCamera(11, 10, interval: 0), Is.True);
+            Assert.That(BackgroundPlaneRules.ShouldLookUpCamera(11, 10, interval: -5), Is.True);
+        }
     }
 }
