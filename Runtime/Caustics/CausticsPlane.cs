@@ -120,7 +120,12 @@ namespace SailingPlus.ARWater
             if (_renderer.enabled != on) _renderer.enabled = on;
             if (!on) return;
 
-            Vector2 size = water.size;
+            Transform waterTransform = water.transform;
+            Transform t = transform;
+            t.SetPositionAndRotation(CausticsPlacement.PlanePosition(waterTransform.position, waterTransform.up), waterTransform.rotation);
+
+            // The water's world size in this plane's own units: right under any parent, not only under the water.
+            Vector2 size = CausticsPlacement.MeshSize(water.worldSize, t.lossyScale);
             if (_mesh == null || _meshSize != size)
             {
                 if (_mesh == null) _mesh = QuadMesh.Create("Sailing+ AR Water Caustics", QuadMesh.Horizontal(size));
@@ -128,9 +133,6 @@ namespace SailingPlus.ARWater
                 _meshSize = size;
                 _filter.sharedMesh = _mesh;
             }
-
-            Transform waterTransform = water.transform;
-            transform.SetPositionAndRotation(CausticsPlacement.PlanePosition(waterTransform.position, waterTransform.up), waterTransform.rotation);
 
             Material source = water.runtimeMaterial;
             FlowBlock.Copy(source, _instance);
@@ -150,14 +152,17 @@ namespace SailingPlus.ARWater
         }
     
 #if UNITY_EDITOR
-        // The ground the lookup pretends, `depth` under the water (the quad itself lies just under the surface).
+        // The quad that renders, just under the surface, and the ground the lookup pretends, `depth` under the water.
         void OnDrawGizmosSelected()
         {
             WaterSurface water = _water != null ? _water : GetComponentInParent<WaterSurface>();
             if (water == null) return;
             water.GetCorners(out Vector3 c0, out Vector3 c1, out Vector3 c2, out Vector3 c3);
-            Vector3 down = -water.up * _depth;
+            Vector3 under = CausticsPlacement.PlanePosition(water.center, water.up) - water.center;
+            Vector3 down = -water.up * CausticsPlacement.LookupDepth(_depth);
             Gizmos.color = new Color(1f, 0.9f, 0.4f, 1f);
+            GizmoShapes.DrawQuad(c0 + under, c1 + under, c2 + under, c3 + under);
+            Gizmos.color = new Color(1f, 0.9f, 0.4f, 0.5f);
             GizmoShapes.DrawQuad(c0 + down, c1 + down, c2 + down, c3 + down);
             Gizmos.DrawLine(c0, c0 + down);
             Gizmos.DrawLine(c2, c2 + down);

@@ -23,6 +23,19 @@ namespace SailingPlus.ARWater
             return Finite.Or(waterPosition, Vector3.zero) - up * SurfaceOffset;
         }
 
+        // The quad mesh's size in the caustics plane's local units, so that it covers the water's world size
+        // (WaterSurface.worldSize) whatever the plane's parent: per axis world size / |lossyScale| (x, z). A zero or
+        // non-finite scale axis counts as 1; a non-finite size as 0 (an empty quad, never NaN vertices).
+        public static Vector2 MeshSize(Vector2 waterWorldSize, Vector3 planeLossyScale)
+            => new Vector2(LocalLength(waterWorldSize.x, planeLossyScale.x), LocalLength(waterWorldSize.y, planeLossyScale.z));
+
+        static float LocalLength(float worldLength, float scale)
+        {
+            if (!Finite.Is(worldLength)) return 0F;
+            float s = Mathf.Abs(scale);
+            return Finite.Is(s) && s > 1e-6F ? Mathf.Abs(worldLength) / s : Mathf.Abs(worldLength);
+        }
+
         // The depth the sun-map lookup uses (_CausticsDepth): the requested one, NaN/infinite or negative as 0.
         public static float LookupDepth(float depth) => Finite.Is(depth) && depth > 0F ? depth : 0F;
     }
