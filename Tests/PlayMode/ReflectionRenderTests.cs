@@ -84,6 +84,34 @@ namespace SailingPlus.ARWater.Tests
             Assert.That(GL.invertCulling, Is.False);
         }
 
+        // The water is enabled before its PlanarReflection registers (both on one GameObject, the water added
+        // first, as the menu does): no "no PlanarReflection" warning may be logged for that moment.
+        [UnityTest]
+        public IEnumerator EnablingAWaterWithItsReflectionLogsNoMissingReflectionWarning()
+        {
+            string missing = WaterValidation.Describe(WaterProblems.MissingPlanarReflection);
+            int warnings = 0;
+            Application.LogCallback count = (message, stackTrace, type) =>
+            {
+                if (type == LogType.Warning && message.Contains(missing)) warnings++;
+            };
+            Application.logMessageReceived += count;
+            try
+            {
+                _scene = WaterScene.Create(_shader, new Vector3(0f, 1.5f, -2f));
+                yield return Frames(2);
+                _scene.water.gameObject.SetActive(false);
+                _scene.water.gameObject.SetActive(true);
+                yield return Frames(2);
+                Assert.That(_scene.reflection.lastDecision, Is.EqualTo(ReflectionDecision.Render), "the reflection must be registered and rendering");
+                Assert.That(warnings, Is.Zero);
+            }
+            finally
+            {
+                Application.logMessageReceived -= count;
+            }
+        }
+
         // The analytic tier's background plane is per material: a second water further away keeps its own plane.
         [UnityTest]
         public IEnumerator EachWaterKeepsItsOwnAnalyticBackground()
