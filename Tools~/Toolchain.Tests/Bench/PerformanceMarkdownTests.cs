@@ -5,6 +5,7 @@ using System.Linq;
 using System.Text.RegularExpressions;
 using NUnit.Framework;
 using SailingPlus.ARWater.Tools.Bench;
+using SailingPlus.ARWater.Tools.Preview;
 using SailingPlus.ARWater.Tools.Shaders;
 
 namespace SailingPlus.ARWater.Tools.Tests.Bench
@@ -182,6 +183,26 @@ namespace SailingPlus.ARWater.Tools.Tests.Bench
             Assert.That(BenchCommand.Parse(new[] { "--help" }), Is.Null);
             Assert.Throws<ArgumentException>(() => BenchCommand.Parse(new[] { "--frames", "0" }));
             Assert.Throws<ArgumentException>(() => BenchCommand.Parse(new[] { "--size", "1080" }));
+            Assert.Throws<ArgumentException>(() => BenchCommand.Parse(new[] { "--size", "tablet" }));
+            Assert.Throws<ArgumentException>(() => BenchCommand.Parse(new[] { "--size", "2x2" }));
+        }
+
+        // The bench's --size names mean what the preview's do, so a bench frame can be the preview's.
+        [TestCase("small", 270, 600)]
+        [TestCase("phone", 1080, 2400)]
+        [TestCase("540x1200", 540, 1200)]
+        public void SizeNamesAreThePreviews(string size, int width, int height)
+        {
+            var o = BenchCommand.Parse(new[] { "--size", size });
+            Assert.That((o.Width, o.Height), Is.EqualTo((width, height)));
+            Assert.That(PreviewCommand.ParseSize(size), Is.EqualTo((width, height)));
+        }
+
+        [Test]
+        public void DefaultSizeIsThePhone()
+        {
+            var o = BenchCommand.Parse(Array.Empty<string>());
+            Assert.That((o.Width, o.Height), Is.EqualTo(PreviewCommand.ParseSize("phone")));
             Assert.Throws<ArgumentException>(() => BenchCommand.Parse(new[] { "--only", "bloom" }));
             Assert.Throws<ArgumentException>(() => BenchCommand.Parse(new[] { "--frames" }));
             Assert.Throws<ArgumentException>(() => BenchCommand.Parse(new[] { "--fast" }));

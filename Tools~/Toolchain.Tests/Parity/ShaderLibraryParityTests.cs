@@ -45,6 +45,9 @@ namespace SailingPlus.ARWater.Tools.Tests.Parity
             var flow = ParityCases.FlowUVW();
             Assert.That(Count(flow, 2, w => w == 0), Is.GreaterThan(0), "flow weight 0 (phase wrap)");
             Assert.That(Count(flow, 2, w => w == 1), Is.GreaterThan(0), "flow weight 1 (mid-phase)");
+            var blend = ParityCases.BlendFlowNormals();
+            Assert.That(blend.Records.Count(r => r[3] != r[7] && Math.Abs(r[3] + r[7] - 1) < 1e-6 && D3.Dot(D3.Of(r, 0) - D3.Of(r, 4), D3.Of(r, 0) - D3.Of(r, 4)) > 0.01),
+                Is.GreaterThan(100), "normal blend: unequal weights summing to 1 over two different normals");
             var hit = ParityCases.AnalyticBackgroundHit();
             Assert.That(Count(hit, 3, w => w == 1), Is.GreaterThan(100), "background hits");
             Assert.That(Count(hit, 3, w => w == 0), Is.GreaterThan(100), "background misses");
@@ -115,6 +118,19 @@ namespace SailingPlus.ARWater.Tools.Tests.Parity
                 var (u, v, w) = ShaderReference.FlowUVW(r[0], r[1], r[2], r[3], r[4], r[5], 0, 0, r[8], r[9], r[10], r[11], r[12]);
                 return new Expected(new double?[] { u, v, w }, 1 + Math.Abs(u) + Math.Abs(v));
             })).SetName("Perturbed FlowUVW: jumpBase (the CPU-wrapped jump) ignored");
+
+            var blend = ParityCases.BlendFlowNormals();
+            yield return new TestCaseData(blend, (Func<float[], Expected>)(r =>
+            {
+                var n = ShaderReference.BlendFlowNormals(D3.Of(r, 0), r[7], D3.Of(r, 4), r[3]);
+                return Expected.Of(n.X, n.Y, n.Z);
+            })).SetName("Perturbed BlendFlowNormals: the phases' weights swapped");
+
+            yield return new TestCaseData(blend, (Func<float[], Expected>)(r =>
+            {
+                var n = D3.Of(r, 0) * r[3] + D3.Of(r, 4) * r[7];
+                return Expected.Of(n.X, n.Y, Math.Max(n.Z, 1e-3));
+            })).SetName("Perturbed BlendFlowNormals: the blend not normalised");
 
             var refraction = ParityCases.RefractionUV();
             yield return new TestCaseData(refraction, (Func<float[], Expected>)(r =>

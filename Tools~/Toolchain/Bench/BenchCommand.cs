@@ -29,11 +29,12 @@ namespace SailingPlus.ARWater.Tools.Bench
         }
 
         const string Usage =
-            "usage: arwater-tools bench [--frames N] [--warmup N] [--size WxH] [--pose NAME] [--no-timing] [--build-adreno]\n" +
+            "usage: arwater-tools bench [--frames N] [--warmup N] [--size small|phone|WxH] [--pose NAME] [--no-timing] [--build-adreno]\n" +
             "                           [--out FILE | --no-write] [--only ID[,ID...]]\n" +
             "  --frames N      timed frames per configuration (default 40)\n" +
             "  --warmup N      untimed frames first, per configuration (default 2; pipelines are created on first use)\n" +
-            "  --size WxH      frame size (default 1080x2400, a portrait phone)\n" +
+            "  --size S        frame size as in the preview: small = 270x600, phone = 1080x2400 (OPPO A54 5G, portrait;\n" +
+            "                  the default) or WxH (8..4096)\n" +
             "  --pose NAME     the preview's camera pose: default, close, far, down (default: default)\n" +
             "  --no-timing     shader statistics only\n" +
             "  --build-adreno  build Mesa's ir3_compiler first (shared/tools/adreno-shader-stats/build.sh, minutes)\n" +
@@ -123,15 +124,7 @@ namespace SailingPlus.ARWater.Tools.Bench
                     case "--help": return null;
                     case "--frames": o.Frames = Positive(a, Next()); break;
                     case "--warmup": o.Warmup = Positive(a, Next(), allowZero: true); break;
-                    case "--size":
-                    {
-                        string v = Next();
-                        var parts = v.Split('x', 'X');
-                        if (parts.Length != 2) throw new ArgumentException($"--size {v}: expected WxH, e.g. 1080x2400");
-                        o.Width = Positive(a, parts[0]);
-                        o.Height = Positive(a, parts[1]);
-                        break;
-                    }
+                    case "--size": (o.Width, o.Height) = Preview.PreviewCommand.ParseSize(Next()); break;
                     case "--pose":
                     {
                         string v = Next();

@@ -152,6 +152,18 @@ namespace SailingPlus.ARWater.Tools.Preview
             Console.WriteLine($"preview: [{index,2}/{count}] {what}: {s.Pose.Name} pose, t = {s.Time.ToString("0.00", CultureInfo.InvariantCulture)} s, {r.TotalMilliseconds:0} ms{note}");
         }
 
+        // --size of the preview and of the bench: small = 270x600, phone = 1080x2400 (OPPO A54 5G, portrait), or WxH.
+        public static (int Width, int Height) ParseSize(string v)
+        {
+            if (v == "small") return (270, 600);
+            if (v == "phone") return (1080, 2400);
+            var parts = v.Split('x');
+            if (parts.Length == 2 && int.TryParse(parts[0], NumberStyles.None, CultureInfo.InvariantCulture, out int w)
+                && int.TryParse(parts[1], NumberStyles.None, CultureInfo.InvariantCulture, out int h) && w >= 8 && h >= 8 && w <= 4096 && h <= 4096)
+                return (w, h);
+            throw new ArgumentException($"--size takes small, phone or WxH (8..4096), not '{v}'");
+        }
+
         sealed class Options
         {
             public int Width = 270, Height = 600;
@@ -215,16 +227,6 @@ namespace SailingPlus.ARWater.Tools.Preview
                     }
                 }
                 return o;
-            }
-
-            static (int, int) ParseSize(string v)
-            {
-                if (v == "small") return (270, 600);
-                if (v == "phone") return (1080, 2400);
-                var parts = v.Split('x');
-                if (parts.Length == 2 && int.TryParse(parts[0], out int w) && int.TryParse(parts[1], out int h) && w >= 8 && h >= 8 && w <= 4096 && h <= 4096)
-                    return (w, h);
-                throw new ArgumentException($"--size takes small, phone or WxH (8..4096), not '{v}'");
             }
 
             static int ParseInt(string option, string v, int min, int max)
