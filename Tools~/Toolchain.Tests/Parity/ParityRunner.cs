@@ -6,7 +6,8 @@ using SailingPlus.ARWater.Tools.Vulkan;
 
 namespace SailingPlus.ARWater.Tools.Tests.Parity
 {
-    // Runs a ShaderLibrary function on lavapipe through Fixtures/ShaderLibrary.comp.hlsl: each record is
+    // Runs a ShaderLibrary function on lavapipe through Fixtures/ShaderLibrary.comp.hlsl (or another fixture
+    // with the same interface, e.g. FlowNormals.comp.hlsl, which also binds textures): each record is
     // 6 float4 arguments (24 floats), each result one float4.
     public sealed class ParityRunner : IDisposable
     {
@@ -15,9 +16,9 @@ namespace SailingPlus.ARWater.Tools.Tests.Parity
         readonly GpuContext _gpu;
         readonly ComputeKernel _kernel;
 
-        public ParityRunner()
+        public ParityRunner(string fixture = "ShaderLibrary.comp.hlsl")
         {
-            string source = Path.Combine(RepoPaths.Tools, "Toolchain.Tests", "Parity", "Fixtures", "ShaderLibrary.comp.hlsl");
+            string source = Path.Combine(RepoPaths.Tools, "Toolchain.Tests", "Parity", "Fixtures", fixture);
             var spirv = Hlsl.Compile(source, "comp", "-I" + ShaderIncludeRoot.Create());
             _gpu = GpuContext.Create();
             try
@@ -31,7 +32,16 @@ namespace SailingPlus.ARWater.Tools.Tests.Parity
             }
         }
 
-        public float[][] Run(ShaderFunction function, IReadOnlyList<float[]> records)
+        // An RGBA8 (linear) texture with these texels, row 0 at v = 0, for the fixture's texture bindings.
+        public GpuTexture Texture(int width, int height, byte[] texels)
+        {
+            var texture = _gpu.CreateTexture(width, height, TextureFormat.Rgba8Unorm);
+            texture.Upload(texels);
+            return texture;
+        }
+
+        // bind adds the fixture's textures and samplers to bindings 0 (uniforms), 1 (in) and 2 (out).
+        public float[][] Run(ShaderFunction function, IReadOnlyList<float[]> records, Action<ResourceSet> bind = null)
         {
             int count = records.Count;
             var input = new float[count * RecordFloats];
@@ -48,7 +58,9 @@ namespace SailingPlus.ARWater.Tools.Tests.Parity
             BitConverter.TryWriteBytes(uniforms.Bytes.AsSpan(uniforms.Block.Find("_Count").Offset), (uint)count);
             using (var cmd = _gpu.BeginCommands())
             {
-                cmd.Dispatch(_kernel, new ResourceSet().Uniform(0, uniforms).Buffer(1, inBuffer).Buffer(2, outBuffer), Math.Max(1, (count + 63) / 64));
+                var resources = new ResourceSet().Uniform(0, uniforms).Buffer(1, inBuffer).Buffer(2, outBuffer);
+                bind?.Invoke(resources);
+                cmd.Dispatch(_kernel, resources, Math.Max(1, (count + 63) / 64));
                 cmd.Submit();
             }
             var output = outBuffer.Read<float>(count * 4);
@@ -83,5 +95,6 @@ namespace SailingPlus.ARWater.Tools.Tests.Parity
         DepthEdge = 17,
         DepthRefraction = 18,
         AbsorbedCover = 19,
+        SampleFlowNormalTS = 20,   // Fixtures/FlowNormals.comp.hlsl
     }
 }
