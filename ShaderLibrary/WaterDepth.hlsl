@@ -31,12 +31,23 @@ float ARWaterThickness(float sceneEyeDepth, float waterEyeDepth, float viewDista
     return (sceneEyeDepth - waterEyeDepth) * viewDistance / max(waterEyeDepth, 1e-4);
 }
 
-// The soft edge: 1 where the real surface lies behind the water or on it, falling to 0 where it lies the band
-// bias * viewDistance in front of it, which is where the pulled depth test hides the water, so the water has faded
+// The soft edge: 1 where the real surface lies behind the water, on it or up to half the band bias * viewDistance in
+// front of it (the depth image's noise around the surface the water lies on must not dim it), then falling to 0
+// where it lies the whole band in front, which is where the pulled depth test hides the water: the water has faded
 // out before the test cuts it. The pass multiplies its whole premultiplied output (and its refraction) by it.
 half ARWaterDepthEdge(float thickness, float viewDistance, float bias)
 {
     return half(saturate(1.0 + thickness / max(bias * viewDistance, 1e-5)));
+}
+
+// 1 where the depth texture holds the real world's depth, 0 where it holds the far clip value (rawFarClip:
+// UNITY_RAW_FAR_CLIP_VALUE, 0 under reversed Z, 1 without). ARCore's background writes the far value wherever the
+// depth image has no estimate (its 0 "unknown"), where a real object is nearer than the near plane, and everywhere
+// before the first depth image: not deep water but unknown, so the pass multiplies the thickness by it and the
+// water renders there as without depth (thickness 0: edge 1, the paper's refraction and cover). No branch.
+float ARWaterDepthKnown(float rawSceneDepth, float rawFarClip)
+{
+    return step(1e-6, abs(rawSceneDepth - rawFarClip));
 }
 
 // Refraction offset factor from the thickness behind the water: 1 (the paper's offset) at the surface the water

@@ -99,7 +99,10 @@ half4 WaterPassFragment(Varyings input) : SV_Target
 #if defined(_DEPTH)
     // The real surface behind this fragment (URP's depth texture at its own screen UV) against its eye depth.
     float viewDistance = length(toCamera);
-    float thickness = ARWaterThickness(LinearEyeDepth(SampleSceneDepth(screenUV), _ZBufferParams), input.screenPos.w, viewDistance);
+    // Where the depth image has no estimate the depth texture holds the far clip value: unknown, not deep water.
+    float rawSceneDepth = SampleSceneDepth(screenUV);
+    float thickness = ARWaterThickness(LinearEyeDepth(rawSceneDepth, _ZBufferParams), input.screenPos.w, viewDistance)
+                    * ARWaterDepthKnown(rawSceneDepth, UNITY_RAW_FAR_CLIP_VALUE);
     half edge = ARWaterDepthEdge(thickness, viewDistance, _DepthTestBias);
     half refractionStrength = _RefractionStrength * edge * ARWaterDepthRefraction(thickness, _DepthRefractionScale);
     half cover = ARWaterAbsorbedCover(_WaterColor.a, thickness, _Absorption);

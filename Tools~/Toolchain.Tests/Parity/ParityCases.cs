@@ -360,12 +360,20 @@ namespace SailingPlus.ARWater.Tools.Tests.Parity
              select R(cover, thickness, absorption)).ToList(),
             r => Expected.Of(ShaderReference.AbsorbedCover(r[0], r[1], r[2])));
 
+        // Raw depths at the far clip value of either convention (0 reversed, 1 not), just beside it, near and mid
+        // range; far values 0 (Vulkan, D3D, Metal) and 1 (GLES3, GLCore).
+        public static ParityCase DepthKnown() => new ParityCase("ARWaterDepthKnown", ShaderFunction.DepthKnown, Tolerance.Float,
+            (from raw in Each(0f, 1e-5f, 0.005f, 0.5f, 0.995f, 0.9999f, 1f)
+             from far in Each(0f, 1f)
+             select R(raw, far)).ToList(),
+            r => Expected.Of(ShaderReference.DepthKnown(r[0], r[1])));
+
         public static IEnumerable<ParityCase> All() => new[]
         {
             DecodeFlow(), FlowUVW(), BlendFlowNormals(), NormalTangentToWorld(), ScreenPosition(), ScreenUV(),
             RefractionUV(), ReflectionUV(), FresnelSchlick(), AnalyticBackgroundHit(), BackgroundUV(),
             CausticsRay(), SunMapUV(), CausticsAlpha(), Specular(),
-            DepthTestPosition(), Thickness(), DepthEdge(), DepthRefraction(), AbsorbedCover(),
+            DepthTestPosition(), Thickness(), DepthEdge(), DepthRefraction(), AbsorbedCover(), DepthKnown(),
         };
     }
 }

@@ -96,5 +96,6 @@ namespace SailingPlus.ARWater.Tools.Tests.Parity
         DepthRefraction = 18,
         AbsorbedCover = 19,
         SampleFlowNormalTS = 20,   // Fixtures/FlowNormals.comp.hlsl
+        DepthKnown = 21,
     }
 }

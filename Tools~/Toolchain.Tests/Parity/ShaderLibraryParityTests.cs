@@ -81,6 +81,9 @@ namespace SailingPlus.ARWater.Tools.Tests.Parity
             Assert.That(ParityCases.Thickness().Records.Count(r => r[1] == 0 && r[2] == 0), Is.GreaterThan(0), "water eye depth 0 at distance 0");
             Assert.That(edge.Records.Count(r => r[2] == 0 && r[1] == 0), Is.GreaterThan(0), "bias 0 at distance 0: no band at all");
             Assert.That(ParityCases.DepthTestPosition().Records.Count(r => r[3] == 0), Is.GreaterThan(0), "bias 0");
+            var known = ParityCases.DepthKnown();
+            Assert.That(Count(known, 0, k => k == 0), Is.EqualTo(2), "the far value of each convention is unknown");
+            Assert.That(Count(known, 0, k => k == 1), Is.GreaterThan(10), "every other depth is known");
             var refractionScale = ParityCases.DepthRefraction();
             Assert.That(Count(refractionScale, 0, m => m == 1), Is.GreaterThan(5), "the paper's offset on the surface");
             Assert.That(Count(refractionScale, 0, m => m > 1.9), Is.GreaterThan(5), "deep water, near twice the offset");
@@ -213,6 +216,10 @@ namespace SailingPlus.ARWater.Tools.Tests.Parity
             var refractionScale = ParityCases.DepthRefraction();
             yield return new TestCaseData(refractionScale, (Func<float[], Expected>)(r =>
                 Expected.Of(1 + Math.Max(r[0], 0) / Math.Max(r[1], 1e-4)))).SetName("Perturbed DepthRefraction: linear in the thickness, unbounded");
+
+            var known = ParityCases.DepthKnown();
+            yield return new TestCaseData(known, (Func<float[], Expected>)(r =>
+                Expected.Of(r[0] != 0 ? 1 : 0))).SetName("Perturbed DepthKnown: raw depth 0 taken as the far value whatever the API (GLES writes 1)");
 
             var cover = ParityCases.AbsorbedCover();
             yield return new TestCaseData(cover, (Func<float[], Expected>)(r =>

@@ -146,6 +146,9 @@ namespace SailingPlus.ARWater.Tools.Tests.Parity
             return 1 + t / (t + Math.Max(scale, 1e-4));
         }
 
+        // Known depth: 0 where the raw scene depth is the far clip value (within 1e-6), else 1.
+        public static double DepthKnown(double rawSceneDepth, double rawFarClip) => Math.Abs(rawSceneDepth - rawFarClip) >= 1e-6 ? 1 : 0;
+
         // Beer-Lambert: 1 - (1 - saturate(cover)) * exp(-max(absorption, 0) * max(thickness, 0)).
         public static double AbsorbedCover(double cover, double thickness, double absorption) =>
             1 - (1 - Saturate(cover)) * Math.Exp(-Math.Max(absorption, 0) * Math.Max(thickness, 0));

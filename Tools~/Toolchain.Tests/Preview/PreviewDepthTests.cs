@@ -130,6 +130,47 @@ namespace SailingPlus.ARWater.Tools.Tests.Preview
             Assert.That(problems, Has.Some.Contain("not clearly above"), seen);
         }
 
+        // ---- holes in the depth image: unknown, not deep water ----
+
+        // The left half of the depth image has no estimate (ARCore's 0), so the background writes the far clip value
+        // there (ARCoreBackground.shader does so for holes, for real objects nearer than the near plane and before the
+        // first depth image). The water there must render as without depth, not as 20 m of water; the right half keeps
+        // its depth. Returns the problems, and the medians it saw.
+        static List<string> HoleProblems(PlantedFault fault, out string seen)
+        {
+            var problems = new List<string>();
+            var none = Tint(EnvironmentDepthLevel.None);
+            var depth = Tint(EnvironmentDepthLevel.DepthTexture);
+            depth.DepthHoleFraction = 0.5f;
+            depth.Fault = fault;
+            bool[] mask = Mask(none);
+            int width = none.Width;
+            float[] without = TintShare(none, mask), with = TintShare(depth, mask);
+            var inHole = Enumerable.Range(0, mask.Length).Where(i => mask[i] && i % width < width / 2 - 2).ToList();
+            float plain = Median(inHole.Select(i => without[i])), hole = Median(inHole.Select(i => with[i]));
+            int off = inHole.Count(i => !float.IsNaN(without[i]) && !float.IsNaN(with[i]) && Math.Abs(with[i] - without[i]) > 0.05f);
+            seen = $"in the hole: without depth {plain:0.000}, with depth {hole:0.000}, {off} of {inHole.Count} pixels off by more than 0.05";
+            if (inHole.Count < 500) problems.Add($"only {inHole.Count} water pixels in the hole");
+            if (!(Math.Abs(hole - plain) < 0.02f)) problems.Add($"where the depth image has a hole the tint's share is {hole:0.000}, not the share without depth ({plain:0.000})");
+            if (off > inHole.Count / 50) problems.Add($"{off} of {inHole.Count} pixels in the hole differ from the frame without depth");
+            return problems;
+        }
+
+        [Test]
+        public void WhereTheDepthImageHasAHoleTheWaterRendersAsWithoutDepth()
+        {
+            var problems = HoleProblems(PlantedFault.None, out string seen);
+            Assert.That(problems, Is.Empty, seen);
+            TestContext.WriteLine(seen);
+        }
+
+        [Test]
+        public void AHoleReadAsFarDepthIsCaught()
+        {
+            var problems = HoleProblems(PlantedFault.DepthHoleAsFarDistance, out string seen);
+            Assert.That(problems, Has.Some.Contain("not the share without depth"), seen);
+        }
+
         // ---- the soft edge where a real object rises through the water ----
 
         // On the floor, where the hand lies and its arm rises towards the camera: the water's visibility per pixel

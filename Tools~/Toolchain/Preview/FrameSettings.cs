@@ -81,6 +81,7 @@ namespace SailingPlus.ARWater.Tools.Preview
         FrozenJump,               // _FlowPhase.yz (the jump base) left at 0: the flow jumps at every phase wrap
         CausticsOpaque,           // the caustics pass drawn without its blend (alpha ignored)
         SinglePrecisionClock,     // _FlowPhase from a float clock instead of WaterClock's double one
+        DepthHoleAsFarDistance,   // the depth image's holes (DepthHoleFraction) hold an estimate just short of the far plane, not "unknown"
     }
 
     // Everything one preview frame depends on. Defaults are the package's component defaults (WaterSurface,
@@ -110,6 +111,9 @@ namespace SailingPlus.ARWater.Tools.Preview
         // (the background writes the simulated depth image into the depth buffer); DepthTexture = also URP's depth
         // texture copied After Opaques and the water's _DEPTH variant (preview --depth).
         public EnvironmentDepthLevel EnvironmentDepth = EnvironmentDepthLevel.None;
+        // The left fraction of the frame where the simulated depth image has no estimate (ARCore's 0): the background
+        // writes the far clip value there, as ARCoreBackground.shader does for holes and before the first depth image.
+        public float DepthHoleFraction = 0f;
 
         public int CameraSupersampling = 2;           // the simulated camera renders the room at this scale, then filters
         public float SensorNoise = 0.012f;
@@ -133,6 +137,7 @@ namespace SailingPlus.ARWater.Tools.Preview
             if (CameraSupersampling < 1 || CameraSupersampling > 4) throw new ArgumentException("camera supersampling must be 1 to 4");
             if (OpaqueDownsampling != 1 && OpaqueDownsampling != 2 && OpaqueDownsampling != 4) throw new ArgumentException("opaque downsampling must be 1, 2 or 4 (URP's None, 2x, 4x)");
             if (!(Pose.Near > 0f) || !(Pose.Far > Pose.Near)) throw new ArgumentException($"camera near/far {Pose.Near}/{Pose.Far} must satisfy 0 < near < far");
+            if (!(DepthHoleFraction >= 0f && DepthHoleFraction <= 1f)) throw new ArgumentException($"depth hole fraction {DepthHoleFraction} must be in [0, 1]");
             if (!(Pose.VerticalFov > 1f && Pose.VerticalFov < 170f)) throw new ArgumentException($"vertical field of view {Pose.VerticalFov} must be in (1, 170) degrees");
         }
     }

@@ -168,7 +168,9 @@ namespace SailingPlus.ARWater.Tools.Preview
                     for (int x = 0; x < w; x++)
                     {
                         int t = ((h - 1 - y) * w + x) * 4;
-                        texels[t] = metres[y * w + x] / 1000f;
+                        bool hole = x < settings.DepthHoleFraction * w;
+                        float holeDepth = settings.Fault == PlantedFault.DepthHoleAsFarDistance ? settings.Pose.Far * 0.99f : 0f;
+                        texels[t] = hole ? holeDepth : metres[y * w + x] / 1000f;
                         texels[t + 3] = 1f;
                     }
                 _targets.EnvironmentDepth.Upload(texels);

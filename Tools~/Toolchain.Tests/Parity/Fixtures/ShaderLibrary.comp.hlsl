@@ -51,6 +51,7 @@ void main(uint3 id : SV_DispatchThreadID)
         case 17: r.x = ARWaterDepthEdge(a.x, a.y, a.z); break;
         case 18: r.x = ARWaterDepthRefraction(a.x, a.y); break;
         case 19: r.x = ARWaterAbsorbedCover(a.x, a.y, a.z); break;
+        case 21: r.x = ARWaterDepthKnown(a.x, a.y); break;
     }
     _Out[id.x] = r;
 }

@@ -1,7 +1,13 @@
-// Stand-in of Core RP 17's API/Vulkan.hlsl: only the resource macros the package's shaders use.
+// Stand-in of Core RP 17's API/Vulkan.hlsl: only the depth conventions and resource macros the package's shaders use.
 // glslang compiles HLSL resources the way Unity's Vulkan path declares them: separate texture and sampler.
 #ifndef UNITY_API_VULKAN_INCLUDED
 #define UNITY_API_VULKAN_INCLUDED
+
+// Vulkan is a reversed-Z API, as in Core RP (D3D11 and Metal too; GLES3 and GLCore are not: near -1, raw far 1).
+#define UNITY_REVERSED_Z 1
+#define UNITY_NEAR_CLIP_VALUE (1.0)
+// The raw depth-buffer value at the far plane (not projected).
+#define UNITY_RAW_FAR_CLIP_VALUE (0.0)
 
 #define CBUFFER_START(name) cbuffer name {
 #define CBUFFER_END };
