@@ -11,8 +11,9 @@
 // In AR the water lies on the real surface it was placed on, so that surface is about as far as the water itself
 // (its depth is noisy by a few centimetres). The water therefore tests its depth against a surface pulled towards
 // the camera by the fraction `bias` of its distance (ARWaterDepthTestPosition): the surface it lies on never hides
-// it, real objects rising through it hide it only beyond that band, and inside the band it fades
-// (ARWaterDepthEdge) instead of being cut, which is the soft edge where an object pierces the surface.
+// it, real objects rising through it hide it only beyond that band, and in the far half of the band it fades
+// (ARWaterDepthEdge) instead of being cut, which is the soft edge where an object pierces the surface; the near half
+// keeps it fully visible, so the depth noise of the surface it lies on does not dim it.
 
 // A water vertex moved towards the camera by the fraction `bias` (in [0, 1]) of its distance: the same screen
 // position, the eye depth times (1 - bias). A constant fraction keeps the pulled quad planar in screen space, so
@@ -37,7 +38,7 @@ float ARWaterThickness(float sceneEyeDepth, float waterEyeDepth, float viewDista
 // out before the test cuts it. The pass multiplies its whole premultiplied output (and its refraction) by it.
 half ARWaterDepthEdge(float thickness, float viewDistance, float bias)
 {
-    return half(saturate(1.0 + thickness / max(bias * viewDistance, 1e-5)));
+    return half(saturate(2.0 + 2.0 * thickness / max(bias * viewDistance, 1e-5)));
 }
 
 // 1 where the depth texture holds the real world's depth, 0 where it holds the far clip value (rawFarClip:

@@ -334,10 +334,11 @@ namespace SailingPlus.ARWater.Tools.Tests.Parity
              select R(scene, water, distance)).ToList(),
             r => Expected.Of(ShaderReference.Thickness(r[0], r[1], r[2])));
 
-        // Thickness far in front (hidden), across the band, on the surface and behind; distances 0 (the 1e-5 band),
-        // near and far; bias 0 (a hard cut at the surface), the default, wide and the whole distance.
+        // Thickness far in front (hidden), across the band (its far half fading, its near half within the noise
+        // tolerance), on the surface and behind; distances 0 (the 1e-5 band), near and far; bias 0 (a hard cut at the
+        // surface), the default, wide and the whole distance.
         public static ParityCase DepthEdge() => new ParityCase("ARWaterDepthEdge", ShaderFunction.DepthEdge, Tolerance.Half,
-            (from thickness in Each(-1f, -0.06f, -0.03f, -0.015f, -1e-4f, 0f, 0.01f, 1f)
+            (from thickness in Each(-1.5f, -1f, -0.7f, -0.35f, -0.15f, -0.08f, -0.06f, -0.045f, -0.03f, -0.0225f, -0.02f, -0.015f, -0.0125f, -0.0075f, -1e-4f, 0f, 0.01f, 1f)
              from distance in Each(0f, 0.5f, 1f, 2f)
              from bias in Each(0f, 0.03f, 0.1f, 1f)
              select R(thickness, distance, bias)).ToList(),

@@ -211,7 +211,9 @@ namespace SailingPlus.ARWater.Tools.Tests.Parity
 
             var edge = ParityCases.DepthEdge();
             yield return new TestCaseData(edge, (Func<float[], Expected>)(r =>
-                Expected.Of(Saturate(1 + r[0] / Math.Max(r[2], 1e-5))))).SetName("Perturbed DepthEdge: band not scaled by the distance");
+                Expected.Of(Saturate(2 + 2 * r[0] / Math.Max(r[2], 1e-5))))).SetName("Perturbed DepthEdge: band not scaled by the distance");
+            yield return new TestCaseData(edge, (Func<float[], Expected>)(r =>
+                Expected.Of(Saturate(1 + r[0] / Math.Max(r[2] * r[1], 1e-5))))).SetName("Perturbed DepthEdge: fading from the surface on (depth noise dims the water)");
 
             var refractionScale = ParityCases.DepthRefraction();
             yield return new TestCaseData(refractionScale, (Func<float[], Expected>)(r =>

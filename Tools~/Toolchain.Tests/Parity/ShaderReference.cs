@@ -135,9 +135,10 @@ namespace SailingPlus.ARWater.Tools.Tests.Parity
         public static double Thickness(double sceneEyeDepth, double waterEyeDepth, double distance) =>
             (sceneEyeDepth - waterEyeDepth) * distance / Math.Max(waterEyeDepth, 1e-4);
 
-        // The soft edge: saturate(1 + thickness / (bias * distance)), the band at least 1e-5.
+        // The soft edge: saturate(2 + 2 * thickness / (bias * distance)), the band at least 1e-5: 1 down to half the
+        // band in front of the water, 0 at the whole band.
         public static double DepthEdge(double thickness, double distance, double bias) =>
-            Saturate(1 + thickness / Math.Max(bias * distance, 1e-5));
+            Saturate(2 + 2 * thickness / Math.Max(bias * distance, 1e-5));
 
         // Refraction factor: 1 + t / (t + scale) for the thickness t >= 0 behind the water (scale at least 1e-4).
         public static double DepthRefraction(double thickness, double scale)

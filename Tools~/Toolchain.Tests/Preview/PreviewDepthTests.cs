@@ -195,6 +195,39 @@ namespace SailingPlus.ARWater.Tools.Tests.Preview
             return (hidden, fading, full);
         }
 
+        // The depth image's noise around the table the water lies on: the water sunk 1 cm below the floor, so the floor
+        // reads up to ~2 cm in front of it along the view rays, under half the band (3 % of ~1.8 m). The water must
+        // stay fully visible there, not dimmed (a fade starting at the surface would show the noise as mottling).
+        [Test]
+        public void TheFloorReadingSlightlyInFrontOfTheWaterDoesNotDimIt()
+        {
+            // Away from the hand: the pixels the water on the floor shows fully with depth.
+            var none = Tint(EnvironmentDepthLevel.None);
+            bool[] mask = Mask(none);
+            float[] reference = TintShare(none, mask), onFloor = TintShare(Tint(EnvironmentDepthLevel.DepthTexture), mask);
+            var renderer = Shared;
+            Vector3 centre = renderer.Scene.WaterCentre;
+            renderer.Scene.WaterCentre = centre - new Vector3(0f, 0.01f, 0f);
+            try
+            {
+                float[] share = TintShare(Tint(EnvironmentDepthLevel.DepthTexture), mask);
+                var v = Enumerable.Range(0, mask.Length)
+                    .Where(i => !float.IsNaN(share[i]) && !float.IsNaN(reference[i]) && reference[i] >= 0.1f && onFloor[i] / reference[i] > 0.98f)
+                    .Select(i => share[i] / reference[i]).ToList();
+                float median = Median(v);
+                int dimmed = v.Count(x => x < 0.9f);
+                string seen = $"visibility median {median:0.000}, {dimmed} of {v.Count} pixels below 0.9";
+                TestContext.WriteLine(seen);
+                Assert.That(v.Count, Is.GreaterThan(5000), seen);
+                Assert.That(median, Is.GreaterThan(0.97f), "the water is dimmed by a surface within the noise tolerance: " + seen);
+                Assert.That(dimmed, Is.LessThan(v.Count / 50), seen);
+            }
+            finally
+            {
+                renderer.Scene.WaterCentre = centre;
+            }
+        }
+
         [Test]
         public void TheWaterFadesSoftlyWhereTheHandRisesThroughItInsteadOfBeingCut()
         {
