@@ -56,10 +56,12 @@ Shader "Sailing+/AR Water/Water"
         // Depth tier: Beer-Lambert absorption per metre of water behind the surface; the tint's cover grows from
         // Water Color's alpha with the thickness (3: half the remaining light is absorbed in about 23 cm).
         _Absorption("Absorption (1/m)", Float) = 3
-        // Depth tier: where a real object rises through the water, the water fades out over this fraction of the
-        // camera distance (0.03: 3 cm at 1 m) instead of being cut; it is also how far the surface the water lies
-        // on may read in front of it (depth noise) without hiding it. Read by C#, which sets _DepthTestBias.
-        _EdgeSoftness("Edge Softness (fraction of distance)", Float) = 0.03
+        // Depth tier: how far in front of the water, as a fraction of the camera distance (0.03: 3 cm at 1 m), a real
+        // surface may read before it hides the water. Up to half of it (the depth noise of the surface the water lies
+        // on) the water stays fully visible; over the other half, where a real object rises through it, the water
+        // fades out instead of being cut. At most 0.5 (a larger pull would draw the water halfway to the camera).
+        // Read by C#, which sets _DepthTestBias.
+        _EdgeSoftness("Edge Softness (fraction of distance)", Range(0, 0.5)) = 0.03
         // Written by C# per camera: _EdgeSoftness where the real world's depth is in the depth buffer (the water
         // then tests its depth that fraction of its distance nearer the camera), else 0.
         [HideInInspector] _DepthTestBias("Depth Test Bias", Float) = 0

@@ -23,12 +23,16 @@ namespace SailingPlus.ARWater
 
         public static void Withdraw(Object owner) => s_Slots.Withdraw(owner);
 
+        // The largest depth-test pull, a fraction of the distance (Water.shader's _EdgeSoftness is Range(0, 0.5)): the
+        // pulled water tests its depth at (1 - bias) of its own, so near 1 it would test against the camera itself.
+        public const float MaxTestBias = 0.5f;
+
         // _DepthTestBias for a camera at this level: the material's _EdgeSoftness (a fraction of the distance, in
-        // [0, 1]) where the real world's depth is in the depth buffer, else 0 (the water's own depth, exactly).
+        // [0, MaxTestBias]) where the real world's depth is in the depth buffer, else 0 (the water's own depth, exactly).
         public static float TestBias(EnvironmentDepthLevel level, float edgeSoftness)
         {
             if (level == EnvironmentDepthLevel.None || !Finite.Is(edgeSoftness)) return 0f;
-            return Mathf.Clamp01(edgeSoftness);
+            return Mathf.Clamp(edgeSoftness, 0f, MaxTestBias);
         }
     }
 }

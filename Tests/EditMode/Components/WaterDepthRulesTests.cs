@@ -314,7 +314,11 @@ namespace SailingPlus.ARWater.Tests
             Assert.That(EnvironmentDepth.TestBias(EnvironmentDepthLevel.DepthBuffer, 0.03f), Is.EqualTo(0.03f));
             Assert.That(EnvironmentDepth.TestBias(EnvironmentDepthLevel.DepthTexture, 0.03f), Is.EqualTo(0.03f));
             Assert.That(EnvironmentDepth.TestBias(EnvironmentDepthLevel.DepthTexture, -1f), Is.Zero);
-            Assert.That(EnvironmentDepth.TestBias(EnvironmentDepthLevel.DepthTexture, 5f), Is.EqualTo(1f));
+            Assert.That(EnvironmentDepth.TestBias(EnvironmentDepthLevel.DepthTexture, 0.5f), Is.EqualTo(0.5f));
+            Assert.That(EnvironmentDepth.TestBias(EnvironmentDepthLevel.DepthTexture, 0.9f), Is.EqualTo(EnvironmentDepth.MaxTestBias),
+                "near 1 the pulled water would test its depth against the camera itself");
+            Assert.That(EnvironmentDepth.TestBias(EnvironmentDepthLevel.DepthBuffer, 5f), Is.EqualTo(EnvironmentDepth.MaxTestBias));
+            Assert.That(EnvironmentDepth.MaxTestBias, Is.EqualTo(0.5f));
             Assert.That(EnvironmentDepth.TestBias(EnvironmentDepthLevel.DepthTexture, float.NaN), Is.Zero);
             Assert.That(EnvironmentDepth.TestBias(EnvironmentDepthLevel.DepthTexture, float.PositiveInfinity), Is.Zero);
         }

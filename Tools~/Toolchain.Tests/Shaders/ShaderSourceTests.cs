@@ -33,6 +33,18 @@ namespace SailingPlus.ARWater.Tools.Tests.Shaders
             }));
         }
 
+        // The inspector's slider stops where EnvironmentDepth.TestBias clamps the depth-test pull.
+        [Test]
+        public void EdgeSoftnessRangesUpToTheLargestDepthTestBias()
+        {
+            var water = ShaderCompiler.LoadPackageShaders().Single(s => Path.GetFileName(s.Path) == "Water.shader");
+            var edge = water.Properties.Single(p => p.Name == "_EdgeSoftness");
+            var range = Regex.Match(edge.Type, @"^Range\(\s*([-0-9.eE]+)\s*,\s*([-0-9.eE]+)\s*\)$");
+            Assert.That(range.Success, Is.True, $"_EdgeSoftness is {edge.Type}, not a Range");
+            Assert.That(float.Parse(range.Groups[1].Value, CultureInfo.InvariantCulture), Is.Zero);
+            Assert.That(float.Parse(range.Groups[2].Value, CultureInfo.InvariantCulture), Is.EqualTo(EnvironmentDepth.MaxTestBias));
+        }
+
         [Test]
         public void EveryIncludeHasItsGuard()
         {

@@ -3,10 +3,8 @@
 #ifndef UNITY_API_VULKAN_INCLUDED
 #define UNITY_API_VULKAN_INCLUDED
 
-// Vulkan is a reversed-Z API, as in Core RP (D3D11 and Metal too; GLES3 and GLCore are not: near -1, raw far 1).
-#define UNITY_REVERSED_Z 1
-#define UNITY_NEAR_CLIP_VALUE (1.0)
-// The raw depth-buffer value at the far plane (not projected).
+// The raw depth-buffer value at the far plane: 0, Vulkan being a reversed-Z API in Core RP (UNITY_REVERSED_Z 1, as
+// D3D11 and Metal); Core's GLES3.hlsl and GLCore.hlsl (not reversed) define it as 1.
 #define UNITY_RAW_FAR_CLIP_VALUE (0.0)
 
 #define CBUFFER_START(name) cbuffer name {
