@@ -110,6 +110,7 @@ namespace SailingPlus.ARWater.Editor
                 d.preference = manager.requestedOcclusionPreferenceMode;
             }
             d.backgroundRendering = depth.TryGetComponent(out ARCameraBackground background) && background.enabled;
+            d.occlusionManagerElsewhere = manager != null && background != null && manager.gameObject != background.gameObject;
             CameraBackgroundRenderingMode renderMode = depth.TryGetComponent(out ARCameraManager cameraManager)
                 ? cameraManager.requestedBackgroundRenderingMode : CameraBackgroundRenderingMode.Any;
 

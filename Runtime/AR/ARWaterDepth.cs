@@ -83,6 +83,7 @@ namespace SailingPlus.ARWater.AR
             var s = new WaterDepthInputs { sessionState = ARSession.state };
             AROcclusionManager manager = _manager;
             s.hasOcclusionManager = manager != null;
+            s.occlusionManagerElsewhere = s.hasOcclusionManager && _background != null && manager.gameObject != _background.gameObject;
             if (s.hasOcclusionManager)
             {
                 s.occlusionManagerEnabled = manager.isActiveAndEnabled;

@@ -29,6 +29,9 @@ namespace SailingPlus.ARWater.AR
         NoOcclusionPreferred = 1 << 6,
         // No ARCameraBackground drawing (none, disabled, or no camera frame yet): nothing writes the depth.
         NoCameraBackground = 1 << 7,
+        // The AROcclusionManager is on another GameObject than the ARCameraBackground, which takes the one on its own
+        // GameObject (in Awake): this one never gives the background its depth.
+        OcclusionManagerElsewhere = 1 << 14,
 
         // The background renders after the opaques: URP has copied its depth texture by then.
         BackgroundAfterOpaques = 1 << 8,
@@ -45,7 +48,7 @@ namespace SailingPlus.ARWater.AR
 
         // No real-world depth in the depth buffer.
         NoDepth = NoOcclusionManager | OcclusionManagerDisabled | NotRequested | Unsupported | SupportUnknown | NotRunning
-                  | NoOcclusionPreferred | NoCameraBackground,
+                  | NoOcclusionPreferred | NoCameraBackground | OcclusionManagerElsewhere,
         // Depth in the buffer, not in URP's depth texture.
         NoDepthTexture = BackgroundAfterOpaques | DepthTextureOff | UnknownRenderer | DepthCopyAfterTransparents | DepthPrepass | Msaa,
         // States of the device or of the session's start, not of the project's setup: told, not warned about.
@@ -59,6 +62,8 @@ namespace SailingPlus.ARWater.AR
     {
         public ARSessionState sessionState;
         public bool hasOcclusionManager;
+        // The occlusion manager and the ARCameraBackground are on different GameObjects.
+        public bool occlusionManagerElsewhere;
         public bool occlusionManagerEnabled;
         public EnvironmentDepthMode requestedMode;
         public EnvironmentDepthMode currentMode;
@@ -81,7 +86,8 @@ namespace SailingPlus.ARWater.AR
     // The depth tier's decision (ARWaterDepth), a pure function: tested headless.
     //
     // What AR Foundation 6.0 does (AROcclusionManager, ARCameraBackground, ARBackgroundRendererFeature 6.0.8; ARCore
-    // XR Plugin 6.0.7's ARCoreBackground.shader): with an AROcclusionManager on the AR camera, the background material
+    // XR Plugin 6.0.7's ARCoreBackground.shader): with an AROcclusionManager on the AR camera (the ARCameraBackground
+    // takes the one on its own GameObject, in Awake; one assigned elsewhere never reaches it), the background material
     // gets the environment depth texture and the keyword ARCORE_ENVIRONMENT_DEPTH_ENABLED (unless the occlusion
     // preference is No Occlusion). Rendering before the opaques (ARCore's choice for Any, its default), the background
     // pass draws the camera image with ZWrite On, ZTest Always and writes the real world's depth as the fragment's
@@ -99,6 +105,7 @@ namespace SailingPlus.ARWater.AR
         {
             var problems = WaterDepthProblems.None;
             if (!s.hasOcclusionManager) problems |= WaterDepthProblems.NoOcclusionManager;
+            else if (s.occlusionManagerElsewhere) problems |= WaterDepthProblems.OcclusionManagerElsewhere;
             else if (!s.occlusionManagerEnabled) problems |= WaterDepthProblems.OcclusionManagerDisabled;
             else if (s.requestedMode == EnvironmentDepthMode.Disabled) problems |= WaterDepthProblems.NotRequested;
             else if (s.sessionState == ARSessionState.Unsupported || s.support == Supported.Unsupported) problems |= WaterDepthProblems.Unsupported;
@@ -167,6 +174,8 @@ namespace SailingPlus.ARWater.AR
             var text = new StringBuilder();
             ProblemText.Append(text, problems, WaterDepthProblems.NoOcclusionManager,
                 "No AROcclusionManager on the AR camera: no depth is requested. Add one (Environment Depth Mode Fastest or Medium, Occlusion Preference Mode Prefer Environment Occlusion); the water works without it, as the paper's.");
+            ProblemText.Append(text, problems, WaterDepthProblems.OcclusionManagerElsewhere,
+                "The AROcclusionManager is not on the AR camera's GameObject: the ARCameraBackground uses only the one on its own GameObject, so this one never gives it the depth and the water renders without it. Put the AROcclusionManager on the AR camera, next to the ARCameraBackground.");
             ProblemText.Append(text, problems, WaterDepthProblems.OcclusionManagerDisabled,
                 "The AROcclusionManager is disabled: the water renders without depth, as the paper's.");
             ProblemText.Append(text, problems, WaterDepthProblems.NotRequested,

@@ -41,6 +41,7 @@ namespace SailingPlus.ARWater.Tests
 
         // Each missing piece of the depth buffer: no depth at all, the water renders as the paper's (level None).
         [TestCase(nameof(WaterDepthProblems.NoOcclusionManager), true)]
+        [TestCase(nameof(WaterDepthProblems.OcclusionManagerElsewhere), true)]
         [TestCase(nameof(WaterDepthProblems.OcclusionManagerDisabled), false)]
         [TestCase(nameof(WaterDepthProblems.NotRequested), true)]
         [TestCase(nameof(WaterDepthProblems.Unsupported), false)]
@@ -54,6 +55,7 @@ namespace SailingPlus.ARWater.Tests
             switch (problem)
             {
                 case nameof(WaterDepthProblems.NoOcclusionManager): s.hasOcclusionManager = false; break;
+                case nameof(WaterDepthProblems.OcclusionManagerElsewhere): s.occlusionManagerElsewhere = true; break;
                 case nameof(WaterDepthProblems.OcclusionManagerDisabled): s.occlusionManagerEnabled = false; break;
                 case nameof(WaterDepthProblems.NotRequested): s.requestedMode = EnvironmentDepthMode.Disabled; s.currentMode = EnvironmentDepthMode.Disabled; break;
                 case nameof(WaterDepthProblems.Unsupported): s.support = Supported.Unsupported; s.currentMode = EnvironmentDepthMode.Disabled; break;
@@ -156,9 +158,9 @@ namespace SailingPlus.ARWater.Tests
                 if (flag != WaterDepthProblems.NoCameraBackground)
                     Assert.That(WaterDepthRules.Describe(noDepth ? WaterDepthProblems.NoDepth : WaterDepthProblems.NoDepthTexture), Does.Contain(line), flag.ToString());
             }
-            Assert.That(lines, Has.Count.EqualTo(14));
+            Assert.That(lines, Has.Count.EqualTo(15));
             // Told together: every reason of one kind, the camera background only once the occlusion is set up.
-            Assert.That(WaterDepthRules.Describe(WaterDepthProblems.NoDepth).Split('\n'), Has.Length.EqualTo(7));
+            Assert.That(WaterDepthRules.Describe(WaterDepthProblems.NoDepth).Split('\n'), Has.Length.EqualTo(8));
             Assert.That(WaterDepthRules.Describe(WaterDepthProblems.NoDepthTexture).Split('\n'), Has.Length.EqualTo(6));
             Assert.That(WaterDepthRules.Relevant(WaterDepthProblems.NoCameraBackground | WaterDepthProblems.NoDepthTexture), Is.EqualTo(WaterDepthProblems.NoCameraBackground));
             Assert.That(WaterDepthRules.Relevant(WaterDepthProblems.NotRequested | WaterDepthProblems.NoCameraBackground | WaterDepthProblems.Msaa), Is.EqualTo(WaterDepthProblems.NotRequested));
