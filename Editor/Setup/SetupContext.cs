@@ -123,6 +123,7 @@ namespace SailingPlus.ARWater.Editor
             {
                 d.copyDepthMode = rendererData.copyDepthMode;
                 d.depthPrimingMode = rendererData.depthPrimingMode;
+                d.prepassFeature = WaterDepthRules.PrepassFeature(rendererData.rendererFeatures);
             }
             d.msaa = pipeline != null && pipeline.msaaSampleCount > 1 && depth.TryGetComponent(out Camera camera) && camera.allowMSAA;
             return WaterDepthRules.OnAPhoneWithDepth(d, renderMode);

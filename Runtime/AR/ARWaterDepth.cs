@@ -35,6 +35,7 @@ namespace SailingPlus.ARWater.AR
         UniversalRenderPipelineAsset _pipeline;
         ScriptableRenderer _renderer;
         UniversalRendererData _rendererData;
+        bool _prepassFeature;
         bool _rendererResolved;
 
         WaterDepthProblems _problems;
@@ -58,6 +59,7 @@ namespace SailingPlus.ARWater.AR
             _pipeline = null;
             _renderer = null;
             _rendererData = null;
+            _prepassFeature = false;
             _rendererResolved = false;
             _report.Reset();
             _reporting.Reset();
@@ -106,13 +108,16 @@ namespace SailingPlus.ARWater.AR
             {
                 s.copyDepthMode = _rendererData.copyDepthMode;
                 s.depthPrimingMode = _rendererData.depthPrimingMode;
+                s.prepassFeature = _prepassFeature;
             }
             s.msaa = pipeline != null && pipeline.msaaSampleCount > 1 && _camera.allowMSAA;
             return s;
         }
 
         // The renderer data of the renderer URP uses for this camera: the asset's list entry whose renderer is the
-        // camera's (UniversalAdditionalCameraData.scriptableRenderer, or the asset's default without camera data).
+        // camera's (UniversalAdditionalCameraData.scriptableRenderer, or the asset's default without camera data), and
+        // whether its features force a depth prepass (WaterDepthRules.PrepassFeature). Read here only: a feature
+        // switched on or off later counts once the renderer or the asset changes, or the component is enabled again.
         void ResolveRenderer(UniversalRenderPipelineAsset pipeline)
         {
             ScriptableRenderer renderer = pipeline == null ? null : _hasCameraData ? _cameraData.scriptableRenderer : pipeline.scriptableRenderer;
@@ -120,6 +125,7 @@ namespace SailingPlus.ARWater.AR
             _pipeline = pipeline;
             _renderer = renderer;
             _rendererData = null;
+            _prepassFeature = false;
             _rendererResolved = true;
             if (pipeline == null || renderer == null) return;
             int count = pipeline.rendererDataList.Length;
@@ -127,6 +133,7 @@ namespace SailingPlus.ARWater.AR
             {
                 if (!ReferenceEquals(pipeline.GetRenderer(i), renderer)) continue;
                 _rendererData = pipeline.rendererDataList[i] as UniversalRendererData;
+                _prepassFeature = _rendererData != null && WaterDepthRules.PrepassFeature(_rendererData.rendererFeatures);
                 return;
             }
         }

@@ -1,4 +1,5 @@
 using System;
+using System.Collections.Generic;
 using System.Text;
 using UnityEngine.Rendering.Universal;
 using UnityEngine.XR.ARFoundation;
@@ -41,7 +42,8 @@ namespace SailingPlus.ARWater.AR
         UnknownRenderer = 1 << 10,
         // The renderer's Depth Texture Mode is After Transparents: the copy comes after the water has drawn.
         DepthCopyAfterTransparents = 1 << 11,
-        // Force Prepass or forced depth priming: the depth texture comes from a prepass of the virtual objects only.
+        // Force Prepass, forced depth priming or a renderer feature that needs a depth(-normals) prepass (SSAO): the
+        // depth texture comes from a prepass of the virtual objects only.
         DepthPrepass = 1 << 12,
         // MSAA: URP cannot copy multisampled depth on OpenGL ES (ARCore 6.0's API) and renders a prepass instead.
         Msaa = 1 << 13,
@@ -79,6 +81,8 @@ namespace SailingPlus.ARWater.AR
         public bool rendererKnown;
         public CopyDepthMode copyDepthMode;
         public DepthPrimingMode depthPrimingMode;
+        // The renderer data has an active feature that makes URP render a depth(-normals) prepass (PrepassFeature).
+        public bool prepassFeature;
         // The camera renders with MSAA (Camera.allowMSAA and the asset's sample count above 1).
         public bool msaa;
     }
@@ -120,7 +124,8 @@ namespace SailingPlus.ARWater.AR
             else
             {
                 if (s.copyDepthMode == CopyDepthMode.AfterTransparents) problems |= WaterDepthProblems.DepthCopyAfterTransparents;
-                if (s.copyDepthMode == CopyDepthMode.ForcePrepass || s.depthPrimingMode == DepthPrimingMode.Forced) problems |= WaterDepthProblems.DepthPrepass;
+                if (s.copyDepthMode == CopyDepthMode.ForcePrepass || s.depthPrimingMode == DepthPrimingMode.Forced || s.prepassFeature)
+                    problems |= WaterDepthProblems.DepthPrepass;
             }
             if (s.msaa) problems |= WaterDepthProblems.Msaa;
             return problems;
@@ -139,6 +144,23 @@ namespace SailingPlus.ARWater.AR
                 ? requestedRenderMode == CameraBackgroundRenderingMode.AfterOpaques ? XRCameraBackgroundRenderingMode.AfterOpaques : XRCameraBackgroundRenderingMode.BeforeOpaques
                 : XRCameraBackgroundRenderingMode.None;
             return setup;
+        }
+
+        // Whether the renderer's features make URP 17 render a depth(-normals) prepass, whose depth texture has only the
+        // virtual objects: an active Screen Space Ambient Occlusion does (UniversalRendererRenderGraph.RequireDepthPrepass:
+        // its default Depth Normals source requests normals, and its Depth source before the opaques requests depth
+        // there; only After Opaque with the Depth source would not, settings URP keeps internal, so any active SSAO
+        // counts). Other custom features that request normals (ConfigureInput(Normal)), or depth before the opaques,
+        // do the same and are not recognised. A plain loop over the list: no allocation.
+        public static bool PrepassFeature(List<ScriptableRendererFeature> features)
+        {
+            if (features == null) return false;
+            int count = features.Count;
+            for (int i = 0; i < count; i++)
+            {
+                if (features[i] is ScreenSpaceAmbientOcclusion ambientOcclusion && ambientOcclusion.isActive) return true;
+            }
+            return false;
         }
 
         public static EnvironmentDepthLevel Level(WaterDepthProblems problems)
@@ -199,7 +221,7 @@ namespace SailingPlus.ARWater.AR
             ProblemText.Append(text, problems, WaterDepthProblems.DepthCopyAfterTransparents,
                 "The AR camera's renderer copies depth After Transparents, after the water has drawn: set its Depth Texture Mode to After Opaques for the depth tier.");
             ProblemText.Append(text, problems, WaterDepthProblems.DepthPrepass,
-                "The AR camera's renderer fills its depth texture from a depth prepass (Depth Texture Mode Force Prepass, or Depth Priming Forced), which has only the virtual objects: use After Opaques and no forced depth priming for the depth tier.");
+                "The AR camera's renderer fills its depth texture from a depth prepass (Depth Texture Mode Force Prepass, Depth Priming Forced, or a Screen Space Ambient Occlusion feature), which has only the virtual objects: use After Opaques, no forced depth priming and no SSAO on the AR camera's renderer for the depth tier.");
             ProblemText.Append(text, problems, WaterDepthProblems.Msaa,
                 "MSAA is on: URP cannot copy multisampled depth on OpenGL ES and renders a depth prepass of the virtual objects instead, so the depth tier is off. Turn MSAA off for AR.");
             return text.ToString();

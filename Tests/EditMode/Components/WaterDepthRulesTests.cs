@@ -116,6 +116,28 @@ namespace SailingPlus.ARWater.Tests
             Assert.That(WaterDepthRules.Describe(p), Does.Contain("depth"));
         }
 
+        // URP renders a depth(-normals) prepass for an active SSAO, whatever the Depth Texture Mode.
+        [Test]
+        public void ARendererFeatureThatForcesAPrepassFillsTheTextureFromIt()
+        {
+            WaterDepthInputs s = Ready();
+            s.prepassFeature = true;
+            WaterDepthProblems p = WaterDepthRules.Check(s);
+            Assert.That(p, Is.EqualTo(WaterDepthProblems.DepthPrepass));
+            Assert.That(WaterDepthRules.Level(p), Is.EqualTo(EnvironmentDepthLevel.DepthBuffer));
+            Assert.That(WaterDepthRules.Describe(p), Does.Contain("Screen Space Ambient Occlusion"));
+            s.rendererKnown = false;
+            Assert.That(WaterDepthRules.Check(s), Is.EqualTo(WaterDepthProblems.UnknownRenderer), "an unknown renderer's features are not read");
+        }
+
+        [Test]
+        public void NoRendererFeaturesForceNoPrepass()
+        {
+            Assert.That(WaterDepthRules.PrepassFeature(null), Is.False);
+            Assert.That(WaterDepthRules.PrepassFeature(new System.Collections.Generic.List<ScriptableRendererFeature>()), Is.False);
+            Assert.That(WaterDepthRules.PrepassFeature(new System.Collections.Generic.List<ScriptableRendererFeature> { null, null }), Is.False, "a missing feature (deleted asset) counts as none");
+        }
+
         [Test]
         public void ForcedDepthPrimingAlsoFillsTheTextureFromAPrepassButAutoDoesNot()
         {
