@@ -11,8 +11,9 @@
 // In AR the water lies on the real surface it was placed on, so that surface is about as far as the water itself
 // (its depth is noisy by a few centimetres). The water therefore tests its depth against a surface pulled towards
 // the camera by the fraction `bias` of its distance (ARWaterDepthTestPosition): the surface it lies on never hides
-// it, real objects rising through it hide it only beyond that band, and inside the band it fades
-// (ARWaterDepthEdge) instead of being cut, which is the soft edge where an object pierces the surface.
+// it, real objects rising through it hide it only beyond that band, and in the far half of the band it fades
+// (ARWaterDepthEdge) instead of being cut, which is the soft edge where an object pierces the surface; the near half
+// keeps it fully visible, so the depth noise of the surface it lies on does not dim it.
 
 // A water vertex moved towards the camera by the fraction `bias` (in [0, 1]) of its distance: the same screen
 // position, the eye depth times (1 - bias). A constant fraction keeps the pulled quad planar in screen space, so
@@ -31,12 +32,23 @@ float ARWaterThickness(float sceneEyeDepth, float waterEyeDepth, float viewDista
     return (sceneEyeDepth - waterEyeDepth) * viewDistance / max(waterEyeDepth, 1e-4);
 }
 
-// The soft edge: 1 where the real surface lies behind the water or on it, falling to 0 where it lies the band
-// bias * viewDistance in front of it, which is where the pulled depth test hides the water, so the water has faded
+// The soft edge: 1 where the real surface lies behind the water, on it or up to half the band bias * viewDistance in
+// front of it (the depth image's noise around the surface the water lies on must not dim it), then falling to 0
+// where it lies the whole band in front, which is where the pulled depth test hides the water: the water has faded
 // out before the test cuts it. The pass multiplies its whole premultiplied output (and its refraction) by it.
 half ARWaterDepthEdge(float thickness, float viewDistance, float bias)
 {
-    return half(saturate(1.0 + thickness / max(bias * viewDistance, 1e-5)));
+    return half(saturate(2.0 + 2.0 * thickness / max(bias * viewDistance, 1e-5)));
+}
+
+// 1 where the depth texture holds the real world's depth, 0 where it holds the far clip value (rawFarClip:
+// UNITY_RAW_FAR_CLIP_VALUE, 0 under reversed Z, 1 without). ARCore's background writes the far value wherever the
+// depth image has no estimate (its 0 "unknown"), where a real object is nearer than the near plane, and everywhere
+// before the first depth image: not deep water but unknown, so the pass multiplies the thickness by it and the
+// water renders there as without depth (thickness 0: edge 1, the paper's refraction and cover). No branch.
+float ARWaterDepthKnown(float rawSceneDepth, float rawFarClip)
+{
+    return step(1e-6, abs(rawSceneDepth - rawFarClip));
 }
 
 // Refraction offset factor from the thickness behind the water: 1 (the paper's offset) at the surface the water

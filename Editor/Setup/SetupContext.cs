@@ -110,6 +110,7 @@ namespace SailingPlus.ARWater.Editor
                 d.preference = manager.requestedOcclusionPreferenceMode;
             }
             d.backgroundRendering = depth.TryGetComponent(out ARCameraBackground background) && background.enabled;
+            d.occlusionManagerElsewhere = manager != null && background != null && manager.gameObject != background.gameObject;
             CameraBackgroundRenderingMode renderMode = depth.TryGetComponent(out ARCameraManager cameraManager)
                 ? cameraManager.requestedBackgroundRenderingMode : CameraBackgroundRenderingMode.Any;
 
@@ -122,6 +123,7 @@ namespace SailingPlus.ARWater.Editor
             {
                 d.copyDepthMode = rendererData.copyDepthMode;
                 d.depthPrimingMode = rendererData.depthPrimingMode;
+                d.prepassFeature = WaterDepthRules.PrepassFeature(rendererData.rendererFeatures);
             }
             d.msaa = pipeline != null && pipeline.msaaSampleCount > 1 && depth.TryGetComponent(out Camera camera) && camera.allowMSAA;
             return WaterDepthRules.OnAPhoneWithDepth(d, renderMode);

@@ -1,4 +1,5 @@
 using System;
+using System.Collections.Generic;
 using System.Text;
 using UnityEngine.Rendering.Universal;
 using UnityEngine.XR.ARFoundation;
@@ -29,6 +30,9 @@ namespace SailingPlus.ARWater.AR
         NoOcclusionPreferred = 1 << 6,
         // No ARCameraBackground drawing (none, disabled, or no camera frame yet): nothing writes the depth.
         NoCameraBackground = 1 << 7,
+        // The AROcclusionManager is on another GameObject than the ARCameraBackground, which takes the one on its own
+        // GameObject (in Awake): this one never gives the background its depth.
+        OcclusionManagerElsewhere = 1 << 14,
 
         // The background renders after the opaques: URP has copied its depth texture by then.
         BackgroundAfterOpaques = 1 << 8,
@@ -38,14 +42,15 @@ namespace SailingPlus.ARWater.AR
         UnknownRenderer = 1 << 10,
         // The renderer's Depth Texture Mode is After Transparents: the copy comes after the water has drawn.
         DepthCopyAfterTransparents = 1 << 11,
-        // Force Prepass or forced depth priming: the depth texture comes from a prepass of the virtual objects only.
+        // Force Prepass, forced depth priming or a renderer feature that needs a depth(-normals) prepass (SSAO): the
+        // depth texture comes from a prepass of the virtual objects only.
         DepthPrepass = 1 << 12,
         // MSAA: URP cannot copy multisampled depth on OpenGL ES (ARCore 6.0's API) and renders a prepass instead.
         Msaa = 1 << 13,
 
         // No real-world depth in the depth buffer.
         NoDepth = NoOcclusionManager | OcclusionManagerDisabled | NotRequested | Unsupported | SupportUnknown | NotRunning
-                  | NoOcclusionPreferred | NoCameraBackground,
+                  | NoOcclusionPreferred | NoCameraBackground | OcclusionManagerElsewhere,
         // Depth in the buffer, not in URP's depth texture.
         NoDepthTexture = BackgroundAfterOpaques | DepthTextureOff | UnknownRenderer | DepthCopyAfterTransparents | DepthPrepass | Msaa,
         // States of the device or of the session's start, not of the project's setup: told, not warned about.
@@ -59,6 +64,8 @@ namespace SailingPlus.ARWater.AR
     {
         public ARSessionState sessionState;
         public bool hasOcclusionManager;
+        // The occlusion manager and the ARCameraBackground are on different GameObjects.
+        public bool occlusionManagerElsewhere;
         public bool occlusionManagerEnabled;
         public EnvironmentDepthMode requestedMode;
         public EnvironmentDepthMode currentMode;
@@ -74,6 +81,8 @@ namespace SailingPlus.ARWater.AR
         public bool rendererKnown;
         public CopyDepthMode copyDepthMode;
         public DepthPrimingMode depthPrimingMode;
+        // The renderer data has an active feature that makes URP render a depth(-normals) prepass (PrepassFeature).
+        public bool prepassFeature;
         // The camera renders with MSAA (Camera.allowMSAA and the asset's sample count above 1).
         public bool msaa;
     }
@@ -81,7 +90,8 @@ namespace SailingPlus.ARWater.AR
     // The depth tier's decision (ARWaterDepth), a pure function: tested headless.
     //
     // What AR Foundation 6.0 does (AROcclusionManager, ARCameraBackground, ARBackgroundRendererFeature 6.0.8; ARCore
-    // XR Plugin 6.0.7's ARCoreBackground.shader): with an AROcclusionManager on the AR camera, the background material
+    // XR Plugin 6.0.7's ARCoreBackground.shader): with an AROcclusionManager on the AR camera (the ARCameraBackground
+    // takes the one on its own GameObject, in Awake; one assigned elsewhere never reaches it), the background material
     // gets the environment depth texture and the keyword ARCORE_ENVIRONMENT_DEPTH_ENABLED (unless the occlusion
     // preference is No Occlusion). Rendering before the opaques (ARCore's choice for Any, its default), the background
     // pass draws the camera image with ZWrite On, ZTest Always and writes the real world's depth as the fragment's
@@ -99,6 +109,7 @@ namespace SailingPlus.ARWater.AR
         {
             var problems = WaterDepthProblems.None;
             if (!s.hasOcclusionManager) problems |= WaterDepthProblems.NoOcclusionManager;
+            else if (s.occlusionManagerElsewhere) problems |= WaterDepthProblems.OcclusionManagerElsewhere;
             else if (!s.occlusionManagerEnabled) problems |= WaterDepthProblems.OcclusionManagerDisabled;
             else if (s.requestedMode == EnvironmentDepthMode.Disabled) problems |= WaterDepthProblems.NotRequested;
             else if (s.sessionState == ARSessionState.Unsupported || s.support == Supported.Unsupported) problems |= WaterDepthProblems.Unsupported;
@@ -113,7 +124,8 @@ namespace SailingPlus.ARWater.AR
             else
             {
                 if (s.copyDepthMode == CopyDepthMode.AfterTransparents) problems |= WaterDepthProblems.DepthCopyAfterTransparents;
-                if (s.copyDepthMode == CopyDepthMode.ForcePrepass || s.depthPrimingMode == DepthPrimingMode.Forced) problems |= WaterDepthProblems.DepthPrepass;
+                if (s.copyDepthMode == CopyDepthMode.ForcePrepass || s.depthPrimingMode == DepthPrimingMode.Forced || s.prepassFeature)
+                    problems |= WaterDepthProblems.DepthPrepass;
             }
             if (s.msaa) problems |= WaterDepthProblems.Msaa;
             return problems;
@@ -132,6 +144,23 @@ namespace SailingPlus.ARWater.AR
                 ? requestedRenderMode == CameraBackgroundRenderingMode.AfterOpaques ? XRCameraBackgroundRenderingMode.AfterOpaques : XRCameraBackgroundRenderingMode.BeforeOpaques
                 : XRCameraBackgroundRenderingMode.None;
             return setup;
+        }
+
+        // Whether the renderer's features make URP 17 render a depth(-normals) prepass, whose depth texture has only the
+        // virtual objects: an active Screen Space Ambient Occlusion does (UniversalRendererRenderGraph.RequireDepthPrepass:
+        // its default Depth Normals source requests normals, and its Depth source before the opaques requests depth
+        // there; only After Opaque with the Depth source would not, settings URP keeps internal, so any active SSAO
+        // counts). Other custom features that request normals (ConfigureInput(Normal)), or depth before the opaques,
+        // do the same and are not recognised. A plain loop over the list: no allocation.
+        public static bool PrepassFeature(List<ScriptableRendererFeature> features)
+        {
+            if (features == null) return false;
+            int count = features.Count;
+            for (int i = 0; i < count; i++)
+            {
+                if (features[i] is ScreenSpaceAmbientOcclusion ambientOcclusion && ambientOcclusion.isActive) return true;
+            }
+            return false;
         }
 
         public static EnvironmentDepthLevel Level(WaterDepthProblems problems)
@@ -167,6 +196,8 @@ namespace SailingPlus.ARWater.AR
             var text = new StringBuilder();
             ProblemText.Append(text, problems, WaterDepthProblems.NoOcclusionManager,
                 "No AROcclusionManager on the AR camera: no depth is requested. Add one (Environment Depth Mode Fastest or Medium, Occlusion Preference Mode Prefer Environment Occlusion); the water works without it, as the paper's.");
+            ProblemText.Append(text, problems, WaterDepthProblems.OcclusionManagerElsewhere,
+                "The AROcclusionManager is not on the AR camera's GameObject: the ARCameraBackground uses only the one on its own GameObject, so this one never gives it the depth and the water renders without it. Put the AROcclusionManager on the AR camera, next to the ARCameraBackground.");
             ProblemText.Append(text, problems, WaterDepthProblems.OcclusionManagerDisabled,
                 "The AROcclusionManager is disabled: the water renders without depth, as the paper's.");
             ProblemText.Append(text, problems, WaterDepthProblems.NotRequested,
@@ -190,7 +221,7 @@ namespace SailingPlus.ARWater.AR
             ProblemText.Append(text, problems, WaterDepthProblems.DepthCopyAfterTransparents,
                 "The AR camera's renderer copies depth After Transparents, after the water has drawn: set its Depth Texture Mode to After Opaques for the depth tier.");
             ProblemText.Append(text, problems, WaterDepthProblems.DepthPrepass,
-                "The AR camera's renderer fills its depth texture from a depth prepass (Depth Texture Mode Force Prepass, or Depth Priming Forced), which has only the virtual objects: use After Opaques and no forced depth priming for the depth tier.");
+                "The AR camera's renderer fills its depth texture from a depth prepass (Depth Texture Mode Force Prepass, Depth Priming Forced, or a Screen Space Ambient Occlusion feature), which has only the virtual objects: use After Opaques, no forced depth priming and no SSAO on the AR camera's renderer for the depth tier.");
             ProblemText.Append(text, problems, WaterDepthProblems.Msaa,
                 "MSAA is on: URP cannot copy multisampled depth on OpenGL ES and renders a depth prepass of the virtual objects instead, so the depth tier is off. Turn MSAA off for AR.");
             return text.ToString();

@@ -41,6 +41,7 @@ namespace SailingPlus.ARWater.Tests
 
         // Each missing piece of the depth buffer: no depth at all, the water renders as the paper's (level None).
         [TestCase(nameof(WaterDepthProblems.NoOcclusionManager), true)]
+        [TestCase(nameof(WaterDepthProblems.OcclusionManagerElsewhere), true)]
         [TestCase(nameof(WaterDepthProblems.OcclusionManagerDisabled), false)]
         [TestCase(nameof(WaterDepthProblems.NotRequested), true)]
         [TestCase(nameof(WaterDepthProblems.Unsupported), false)]
@@ -54,6 +55,7 @@ namespace SailingPlus.ARWater.Tests
             switch (problem)
             {
                 case nameof(WaterDepthProblems.NoOcclusionManager): s.hasOcclusionManager = false; break;
+                case nameof(WaterDepthProblems.OcclusionManagerElsewhere): s.occlusionManagerElsewhere = true; break;
                 case nameof(WaterDepthProblems.OcclusionManagerDisabled): s.occlusionManagerEnabled = false; break;
                 case nameof(WaterDepthProblems.NotRequested): s.requestedMode = EnvironmentDepthMode.Disabled; s.currentMode = EnvironmentDepthMode.Disabled; break;
                 case nameof(WaterDepthProblems.Unsupported): s.support = Supported.Unsupported; s.currentMode = EnvironmentDepthMode.Disabled; break;
@@ -114,6 +116,28 @@ namespace SailingPlus.ARWater.Tests
             Assert.That(WaterDepthRules.Describe(p), Does.Contain("depth"));
         }
 
+        // URP renders a depth(-normals) prepass for an active SSAO, whatever the Depth Texture Mode.
+        [Test]
+        public void ARendererFeatureThatForcesAPrepassFillsTheTextureFromIt()
+        {
+            WaterDepthInputs s = Ready();
+            s.prepassFeature = true;
+            WaterDepthProblems p = WaterDepthRules.Check(s);
+            Assert.That(p, Is.EqualTo(WaterDepthProblems.DepthPrepass));
+            Assert.That(WaterDepthRules.Level(p), Is.EqualTo(EnvironmentDepthLevel.DepthBuffer));
+            Assert.That(WaterDepthRules.Describe(p), Does.Contain("Screen Space Ambient Occlusion"));
+            s.rendererKnown = false;
+            Assert.That(WaterDepthRules.Check(s), Is.EqualTo(WaterDepthProblems.UnknownRenderer), "an unknown renderer's features are not read");
+        }
+
+        [Test]
+        public void NoRendererFeaturesForceNoPrepass()
+        {
+            Assert.That(WaterDepthRules.PrepassFeature(null), Is.False);
+            Assert.That(WaterDepthRules.PrepassFeature(new System.Collections.Generic.List<ScriptableRendererFeature>()), Is.False);
+            Assert.That(WaterDepthRules.PrepassFeature(new System.Collections.Generic.List<ScriptableRendererFeature> { null, null }), Is.False, "a missing feature (deleted asset) counts as none");
+        }
+
         [Test]
         public void ForcedDepthPrimingAlsoFillsTheTextureFromAPrepassButAutoDoesNot()
         {
@@ -156,9 +180,9 @@ namespace SailingPlus.ARWater.Tests
                 if (flag != WaterDepthProblems.NoCameraBackground)
                     Assert.That(WaterDepthRules.Describe(noDepth ? WaterDepthProblems.NoDepth : WaterDepthProblems.NoDepthTexture), Does.Contain(line), flag.ToString());
             }
-            Assert.That(lines, Has.Count.EqualTo(14));
+            Assert.That(lines, Has.Count.EqualTo(15));
             // Told together: every reason of one kind, the camera background only once the occlusion is set up.
-            Assert.That(WaterDepthRules.Describe(WaterDepthProblems.NoDepth).Split('\n'), Has.Length.EqualTo(7));
+            Assert.That(WaterDepthRules.Describe(WaterDepthProblems.NoDepth).Split('\n'), Has.Length.EqualTo(8));
             Assert.That(WaterDepthRules.Describe(WaterDepthProblems.NoDepthTexture).Split('\n'), Has.Length.EqualTo(6));
             Assert.That(WaterDepthRules.Relevant(WaterDepthProblems.NoCameraBackground | WaterDepthProblems.NoDepthTexture), Is.EqualTo(WaterDepthProblems.NoCameraBackground));
             Assert.That(WaterDepthRules.Relevant(WaterDepthProblems.NotRequested | WaterDepthProblems.NoCameraBackground | WaterDepthProblems.Msaa), Is.EqualTo(WaterDepthProblems.NotRequested));
@@ -314,7 +338,11 @@ namespace SailingPlus.ARWater.Tests
             Assert.That(EnvironmentDepth.TestBias(EnvironmentDepthLevel.DepthBuffer, 0.03f), Is.EqualTo(0.03f));
             Assert.That(EnvironmentDepth.TestBias(EnvironmentDepthLevel.DepthTexture, 0.03f), Is.EqualTo(0.03f));
             Assert.That(EnvironmentDepth.TestBias(EnvironmentDepthLevel.DepthTexture, -1f), Is.Zero);
-            Assert.That(EnvironmentDepth.TestBias(EnvironmentDepthLevel.DepthTexture, 5f), Is.EqualTo(1f));
+            Assert.That(EnvironmentDepth.TestBias(EnvironmentDepthLevel.DepthTexture, 0.5f), Is.EqualTo(0.5f));
+            Assert.That(EnvironmentDepth.TestBias(EnvironmentDepthLevel.DepthTexture, 0.9f), Is.EqualTo(EnvironmentDepth.MaxTestBias),
+                "near 1 the pulled water would test its depth against the camera itself");
+            Assert.That(EnvironmentDepth.TestBias(EnvironmentDepthLevel.DepthBuffer, 5f), Is.EqualTo(EnvironmentDepth.MaxTestBias));
+            Assert.That(EnvironmentDepth.MaxTestBias, Is.EqualTo(0.5f));
             Assert.That(EnvironmentDepth.TestBias(EnvironmentDepthLevel.DepthTexture, float.NaN), Is.Zero);
             Assert.That(EnvironmentDepth.TestBias(EnvironmentDepthLevel.DepthTexture, float.PositiveInfinity), Is.Zero);
         }

@@ -135,9 +135,10 @@ namespace SailingPlus.ARWater.Tools.Tests.Parity
         public static double Thickness(double sceneEyeDepth, double waterEyeDepth, double distance) =>
             (sceneEyeDepth - waterEyeDepth) * distance / Math.Max(waterEyeDepth, 1e-4);
 
-        // The soft edge: saturate(1 + thickness / (bias * distance)), the band at least 1e-5.
+        // The soft edge: saturate(2 + 2 * thickness / (bias * distance)), the band at least 1e-5: 1 down to half the
+        // band in front of the water, 0 at the whole band.
         public static double DepthEdge(double thickness, double distance, double bias) =>
-            Saturate(1 + thickness / Math.Max(bias * distance, 1e-5));
+            Saturate(2 + 2 * thickness / Math.Max(bias * distance, 1e-5));
 
         // Refraction factor: 1 + t / (t + scale) for the thickness t >= 0 behind the water (scale at least 1e-4).
         public static double DepthRefraction(double thickness, double scale)
@@ -145,6 +146,9 @@ namespace SailingPlus.ARWater.Tools.Tests.Parity
             double t = Math.Max(thickness, 0);
             return 1 + t / (t + Math.Max(scale, 1e-4));
         }
+
+        // Known depth: 0 where the raw scene depth is the far clip value (within 1e-6), else 1.
+        public static double DepthKnown(double rawSceneDepth, double rawFarClip) => Math.Abs(rawSceneDepth - rawFarClip) >= 1e-6 ? 1 : 0;
 
         // Beer-Lambert: 1 - (1 - saturate(cover)) * exp(-max(absorption, 0) * max(thickness, 0)).
         public static double AbsorbedCover(double cover, double thickness, double absorption) =>

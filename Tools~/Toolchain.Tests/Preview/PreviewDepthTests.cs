@@ -130,6 +130,47 @@ namespace SailingPlus.ARWater.Tools.Tests.Preview
             Assert.That(problems, Has.Some.Contain("not clearly above"), seen);
         }
 
+        // ---- holes in the depth image: unknown, not deep water ----
+
+        // The left half of the depth image has no estimate (ARCore's 0), so the background writes the far clip value
+        // there (ARCoreBackground.shader does so for holes, for real objects nearer than the near plane and before the
+        // first depth image). The water there must render as without depth, not as 20 m of water; the right half keeps
+        // its depth. Returns the problems, and the medians it saw.
+        static List<string> HoleProblems(PlantedFault fault, out string seen)
+        {
+            var problems = new List<string>();
+            var none = Tint(EnvironmentDepthLevel.None);
+            var depth = Tint(EnvironmentDepthLevel.DepthTexture);
+            depth.DepthHoleFraction = 0.5f;
+            depth.Fault = fault;
+            bool[] mask = Mask(none);
+            int width = none.Width;
+            float[] without = TintShare(none, mask), with = TintShare(depth, mask);
+            var inHole = Enumerable.Range(0, mask.Length).Where(i => mask[i] && i % width < width / 2 - 2).ToList();
+            float plain = Median(inHole.Select(i => without[i])), hole = Median(inHole.Select(i => with[i]));
+            int off = inHole.Count(i => !float.IsNaN(without[i]) && !float.IsNaN(with[i]) && Math.Abs(with[i] - without[i]) > 0.05f);
+            seen = $"in the hole: without depth {plain:0.000}, with depth {hole:0.000}, {off} of {inHole.Count} pixels off by more than 0.05";
+            if (inHole.Count < 500) problems.Add($"only {inHole.Count} water pixels in the hole");
+            if (!(Math.Abs(hole - plain) < 0.02f)) problems.Add($"where the depth image has a hole the tint's share is {hole:0.000}, not the share without depth ({plain:0.000})");
+            if (off > inHole.Count / 50) problems.Add($"{off} of {inHole.Count} pixels in the hole differ from the frame without depth");
+            return problems;
+        }
+
+        [Test]
+        public void WhereTheDepthImageHasAHoleTheWaterRendersAsWithoutDepth()
+        {
+            var problems = HoleProblems(PlantedFault.None, out string seen);
+            Assert.That(problems, Is.Empty, seen);
+            TestContext.WriteLine(seen);
+        }
+
+        [Test]
+        public void AHoleReadAsFarDepthIsCaught()
+        {
+            var problems = HoleProblems(PlantedFault.DepthHoleAsFarDistance, out string seen);
+            Assert.That(problems, Has.Some.Contain("not the share without depth"), seen);
+        }
+
         // ---- the soft edge where a real object rises through the water ----
 
         // On the floor, where the hand lies and its arm rises towards the camera: the water's visibility per pixel
@@ -152,6 +193,39 @@ namespace SailingPlus.ARWater.Tools.Tests.Preview
                 else if (v > 0.9f) full++;
             }
             return (hidden, fading, full);
+        }
+
+        // The depth image's noise around the table the water lies on: the water sunk 1 cm below the floor, so the floor
+        // reads up to ~2 cm in front of it along the view rays, under half the band (3 % of ~1.8 m). The water must
+        // stay fully visible there, not dimmed (a fade starting at the surface would show the noise as mottling).
+        [Test]
+        public void TheFloorReadingSlightlyInFrontOfTheWaterDoesNotDimIt()
+        {
+            // Away from the hand: the pixels the water on the floor shows fully with depth.
+            var none = Tint(EnvironmentDepthLevel.None);
+            bool[] mask = Mask(none);
+            float[] reference = TintShare(none, mask), onFloor = TintShare(Tint(EnvironmentDepthLevel.DepthTexture), mask);
+            var renderer = Shared;
+            Vector3 centre = renderer.Scene.WaterCentre;
+            renderer.Scene.WaterCentre = centre - new Vector3(0f, 0.01f, 0f);
+            try
+            {
+                float[] share = TintShare(Tint(EnvironmentDepthLevel.DepthTexture), mask);
+                var v = Enumerable.Range(0, mask.Length)
+                    .Where(i => !float.IsNaN(share[i]) && !float.IsNaN(reference[i]) && reference[i] >= 0.1f && onFloor[i] / reference[i] > 0.98f)
+                    .Select(i => share[i] / reference[i]).ToList();
+                float median = Median(v);
+                int dimmed = v.Count(x => x < 0.9f);
+                string seen = $"visibility median {median:0.000}, {dimmed} of {v.Count} pixels below 0.9";
+                TestContext.WriteLine(seen);
+                Assert.That(v.Count, Is.GreaterThan(5000), seen);
+                Assert.That(median, Is.GreaterThan(0.97f), "the water is dimmed by a surface within the noise tolerance: " + seen);
+                Assert.That(dimmed, Is.LessThan(v.Count / 50), seen);
+            }
+            finally
+            {
+                renderer.Scene.WaterCentre = centre;
+            }
         }
 
         [Test]

@@ -1,7 +1,11 @@
-// Stand-in of Core RP 17's API/Vulkan.hlsl: only the resource macros the package's shaders use.
+// Stand-in of Core RP 17's API/Vulkan.hlsl: only the depth conventions and resource macros the package's shaders use.
 // glslang compiles HLSL resources the way Unity's Vulkan path declares them: separate texture and sampler.
 #ifndef UNITY_API_VULKAN_INCLUDED
 #define UNITY_API_VULKAN_INCLUDED
+
+// The raw depth-buffer value at the far plane: 0, Vulkan being a reversed-Z API in Core RP (UNITY_REVERSED_Z 1, as
+// D3D11 and Metal); Core's GLES3.hlsl and GLCore.hlsl (not reversed) define it as 1.
+#define UNITY_RAW_FAR_CLIP_VALUE (0.0)
 
 #define CBUFFER_START(name) cbuffer name {
 #define CBUFFER_END };
