@@ -29,6 +29,7 @@ namespace SailingPlus.ARWater
         public static readonly int DepthTestBias = Shader.PropertyToID("_DepthTestBias");
         public static readonly int FlowPhase = Shader.PropertyToID("_FlowPhase");
         public static readonly int ReflectionTex = Shader.PropertyToID("_ReflectionTex");
+        public static readonly int ReflectionUVTransform = Shader.PropertyToID("_ReflectionUVTransform");
         public static readonly int BackgroundPlane = Shader.PropertyToID("_BackgroundPlane");
         public static readonly int BackgroundU = Shader.PropertyToID("_BackgroundU");
         public static readonly int BackgroundV = Shader.PropertyToID("_BackgroundV");

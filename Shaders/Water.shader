@@ -100,6 +100,8 @@ Shader "Sailing+/AR Water/Water"
         [HideInInspector] _BackgroundV("Background V", Vector) = (0, 0, 0, 0)
         // This water's planar reflection, set by C# before each camera renders.
         [HideInInspector][NoScaleOffset] _ReflectionTex("Reflection", 2D) = "black" {}
+        // Written by C# with it: the part of the full reflection it holds, as screen UV * xy + zw.
+        [HideInInspector] _ReflectionUVTransform("Reflection UV Transform", Vector) = (1, 1, 0, 0)
         // Inspector toggle of _DISTORTION (flow-distorted normals; off = the flat "base shader"); not set from C#.
         [Toggle(_DISTORTION)] _Distortion("Distortion", Float) = 1
         // Inspector toggle of _REFRACTION; not set from C#.

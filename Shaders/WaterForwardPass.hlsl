@@ -156,7 +156,7 @@ half4 WaterPassFragment(Varyings input) : SV_Target
 #if defined(_REFLECTION_PLANAR) || defined(_REFLECTION_ANALYTIC)
     half k = saturate(ARWaterFresnelSchlick(half(dot(float3(normalWS), viewDirWS)), _FresnelF0) * _ReflectionStrength);
   #if defined(_REFLECTION_PLANAR)
-    float2 reflectionUV = ARWaterReflectionUV(screenUV, normalWS, _ReflectionDistortion);
+    float2 reflectionUV = ARWaterReflectionTextureUV(ARWaterReflectionUV(screenUV, normalWS, _ReflectionDistortion), _ReflectionUVTransform);
     half4 reflected = SAMPLE_TEXTURE2D(_ReflectionTex, sampler_ReflectionTex, reflectionUV);
     half3 reflection = reflected.rgb;
     k = ARWaterReflectionCover(k, reflected.a);

@@ -17,6 +17,7 @@ CBUFFER_START(UnityPerMaterial)
     float4 _BackgroundV;
     float4 _CausticsPhase;
     float4 _WaterSize;
+    float4 _ReflectionUVTransform;
     float _Tiling;
     float _FlowSpeed;
     float _FlowStrength;

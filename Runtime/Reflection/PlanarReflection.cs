@@ -98,7 +98,11 @@ namespace SailingPlus.ARWater
             if (_water != null)
             {
                 _water.RemovePlanarReflection();
-                if (_water.runtimeMaterial != null) _water.runtimeMaterial.SetTexture(ShaderIDs.ReflectionTex, Texture2D.blackTexture);
+                if (_water.runtimeMaterial != null)
+                {
+                    _water.runtimeMaterial.SetTexture(ShaderIDs.ReflectionTex, Texture2D.blackTexture);
+                    _water.runtimeMaterial.SetVector(ShaderIDs.ReflectionUVTransform, ReflectionViewport.Whole);
+                }
             }
             _targets.ReleaseAll();
             ReleaseCamera();
@@ -151,11 +155,16 @@ namespace SailingPlus.ARWater
 
             float height = 0f;
             bool inView = false;
+            Rect bounds = Rect.zero;
             if (matricesValid && hasPlane)
             {
                 height = PlanarReflectionMath.SignedDistance(plane, ReflectionRules.CameraPosition(view));
                 _water.GetCorners(out Vector3 c0, out Vector3 c1, out Vector3 c2, out Vector3 c3);
-                inView = ReflectionRules.IsInView(projection * view, c0, c1, c2, c3);
+                Matrix4x4 viewProjection = projection * view;
+                inView = ReflectionRules.IsInView(viewProjection, c0, c1, c2, c3);
+                // The water looks the reflection up at its screen UV offset by up to the distortion: all it can read.
+                // No bounds (a sliver the clipper drops) leaves Rect.zero, which renders the whole texture.
+                if (inView) ScreenBounds.TryCompute(viewProjection, c0, c1, c2, c3, Mathf.Abs(material.GetFloat(ShaderIDs.ReflectionDistortion)), out bounds);
             }
 
             ReflectionDecision decision = ReflectionRules.Decide(type, isReflection, drawsWater, matricesValid && hasPlane, height, inView);
@@ -178,6 +187,7 @@ namespace SailingPlus.ARWater
             {
                 // Nothing to mirror: a black reflection costs no pass (the same as clearing the texture).
                 material.SetTexture(ShaderIDs.ReflectionTex, Texture2D.blackTexture);
+                material.SetVector(ShaderIDs.ReflectionUVTransform, ReflectionViewport.Whole);
                 return;
             }
 
@@ -186,7 +196,9 @@ namespace SailingPlus.ARWater
             // The background plane this reflection draws reads the camera feed, at no more than this texture's size.
             if (LayerRules.IsLayer(_backgroundLayer)) CameraFeedDemand.Report(Time.frameCount, CameraFeedReaders.BackgroundPlane, scale);
             UpdateFormat();
-            RenderTexture target = _targets.Acquire(camera, size, _format, Time.frameCount);
+            // Only the part of the full texture the water reads is rendered, into a texture of that size.
+            RectInt part = ReflectionViewport.Choose(bounds, size, _targets.SizeFor(camera));
+            RenderTexture target = _targets.Acquire(camera, part.size, _format, Time.frameCount);
 
             Camera mirror = EnsureCamera();
             UpdateRenderer();
@@ -199,11 +211,12 @@ namespace SailingPlus.ARWater
             mirror.nearClipPlane = camera.nearClipPlane;
             mirror.farClipPlane = camera.farClipPlane;
             mirror.worldToCameraMatrix = reflected.worldToCamera;
-            mirror.projectionMatrix = reflected.projection;
+            mirror.projectionMatrix = ReflectionViewport.Crop(reflected.projection, part, size);
 
             beforeReflectionRender?.Invoke(camera, background);
             Render(context, mirror);
             material.SetTexture(ShaderIDs.ReflectionTex, target);
+            material.SetVector(ShaderIDs.ReflectionUVTransform, ReflectionViewport.UVTransform(part, size));
         }
 
         static void Render(ScriptableRenderContext context, Camera mirror)

@@ -29,6 +29,8 @@ namespace SailingPlus.ARWater
                 {
                     name = "Sailing+ AR Water Reflection",
                     hideFlags = HideFlags.HideAndDontSave,
+                    // The water's lookup at the texture's edge must not wrap to the other side.
+                    wrapMode = TextureWrapMode.Clamp,
                 };
                 texture.Create();
                 _textures[slot] = texture;
@@ -37,6 +39,15 @@ namespace SailingPlus.ARWater
             _cameras[slot] = camera;
             _lastUsed[slot] = frame;
             return texture;
+        }
+
+        // The size of the texture held for a camera (zero when none).
+        public Vector2Int SizeFor(Camera camera)
+        {
+            int id = camera.GetInstanceID();
+            for (int i = 0; i < k_Slots; i++)
+                if (_ids[i] == id && _textures[i] != null) return new Vector2Int(_textures[i].width, _textures[i].height);
+            return Vector2Int.zero;
         }
 
         public void ReleaseAll()

@@ -55,10 +55,57 @@ namespace SailingPlus.ARWater.Tests
             Assert.That(material, Is.Not.SameAs(_scene.material), "the water renders with its own copy");
             Texture reflection = material.GetTexture(ShaderIDs.ReflectionTex);
             Assert.That(reflection, Is.InstanceOf<RenderTexture>());
-            Vector2Int expected = ReflectionTextureSize.Compute(_scene.camera.pixelWidth, _scene.camera.pixelHeight, _scene.reflection.textureScale);
-            Assert.That(new Vector2Int(reflection.width, reflection.height), Is.EqualTo(expected));
+            // The part of the full texture the water reads, found in it by the water's UV remap.
+            Vector2Int full = ReflectionTextureSize.Compute(_scene.camera.pixelWidth, _scene.camera.pixelHeight, _scene.reflection.textureScale);
+            RectInt part = ExpectedPart(full);
+            Assert.That(new Vector2Int(reflection.width, reflection.height), Is.EqualTo(part.size));
+            Assert.That(material.GetVector(ShaderIDs.ReflectionUVTransform), Is.EqualTo(ReflectionViewport.UVTransform(part, full)));
             Assert.That(_scene.reflection.lastDecision, Is.EqualTo(ReflectionDecision.Render));
             Assert.That(_scene.reflection.reflectionCamera.gameObject.hideFlags, Is.EqualTo(HideFlags.HideAndDontSave));
+            LogAssert.NoUnexpectedReceived();
+        }
+
+        // What the water covers of this camera's view (the package's ScreenBounds, grown by the reflection distortion)
+        // as the part of the full reflection texture to render.
+        RectInt ExpectedPart(Vector2Int full)
+        {
+            _scene.water.GetCorners(out Vector3 c0, out Vector3 c1, out Vector3 c2, out Vector3 c3);
+            Camera camera = _scene.camera;
+            float margin = Mathf.Abs(_scene.water.runtimeMaterial.GetFloat(ShaderIDs.ReflectionDistortion));
+            Assert.That(ScreenBounds.TryCompute(camera.projectionMatrix * camera.worldToCameraMatrix, c0, c1, c2, c3, margin, out Rect bounds), Is.True);
+            return ReflectionViewport.Choose(bounds, full, Vector2Int.zero);
+        }
+
+        // A water far below a camera covers a small part of its view: the reflection renders that part alone, into a
+        // texture of its size, with the mirrored projection cropped to it; disabled, the water gets the whole-texture
+        // remap back. Planted: rendering the full texture, or not setting the remap, fails here.
+        [UnityTest]
+        public IEnumerator AWaterSmallInViewGetsAReflectionOfItsPartOnly()
+        {
+            _scene = WaterScene.Create(_shader, new Vector3(0f, 6f, -6f));
+            WaterScene.ExpectRefractionSourceLine();
+            yield return Frames(3);
+            Assert.That(_scene.reflection.lastDecision, Is.EqualTo(ReflectionDecision.Render));
+            Material material = _scene.water.runtimeMaterial;
+            Texture reflection = material.GetTexture(ShaderIDs.ReflectionTex);
+            Vector2Int full = ReflectionTextureSize.Compute(_scene.camera.pixelWidth, _scene.camera.pixelHeight, _scene.reflection.textureScale);
+            RectInt part = ExpectedPart(full);
+            Assert.That(reflection.width * reflection.height, Is.LessThan(full.x * full.y / 4), "a small part of the full texture");
+            Assert.That(new Vector2Int(reflection.width, reflection.height), Is.EqualTo(part.size));
+            Vector4 transform = material.GetVector(ShaderIDs.ReflectionUVTransform);
+            Assert.That(transform, Is.EqualTo(ReflectionViewport.UVTransform(part, full)));
+            // The mirror camera's projection draws into that part what the full one draws there.
+            Camera mirror = _scene.reflection.reflectionCamera;
+            Assert.That(mirror.targetTexture, Is.SameAs(reflection));
+            Assert.That(ReflectionSetup.TryCompute(_scene.camera.worldToCameraMatrix, _scene.camera.projectionMatrix, _scene.water.center,
+                _scene.water.up, _scene.reflection.clipPlaneOffset, out ReflectionView reflected), Is.True);
+            Matrix4x4 expected = ReflectionViewport.Crop(reflected.projection, part, full);
+            for (int i = 0; i < 16; i++)
+                Assert.That(mirror.projectionMatrix[i], Is.EqualTo(expected[i]).Within(1e-5f), "projection element " + i);
+
+            _scene.reflection.enabled = false;
+            Assert.That(material.GetVector(ShaderIDs.ReflectionUVTransform), Is.EqualTo(ReflectionViewport.Whole));
+            Assert.That(material.GetTexture(ShaderIDs.ReflectionTex), Is.SameAs(Texture2D.blackTexture));
             LogAssert.NoUnexpectedReceived();
         }
 
@@ -81,6 +128,7 @@ namespace SailingPlus.ARWater.Tests
             yield return Frames(3);
             Assert.That(_scene.reflection.lastDecision, Is.EqualTo(ReflectionDecision.SkipBelowWater));
             Assert.That(_scene.water.runtimeMaterial.GetTexture(ShaderIDs.ReflectionTex), Is.SameAs(Texture2D.blackTexture));
+            Assert.That(_scene.water.runtimeMaterial.GetVector(ShaderIDs.ReflectionUVTransform), Is.EqualTo(ReflectionViewport.Whole));
             LogAssert.NoUnexpectedReceived();
         }
 

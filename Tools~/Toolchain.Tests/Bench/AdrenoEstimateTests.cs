@@ -147,10 +147,17 @@ namespace SailingPlus.ARWater.Tools.Tests.Bench
                 Assert.That(p.WaterInView, Is.True, p.Pose);
                 Assert.That(p.TextureWidth, Is.EqualTo(32), p.Pose);
                 Assert.That(p.PixelsDrawnInBounds, Is.LessThanOrEqualTo(p.PixelsDrawn).And.LessThanOrEqualTo(p.BoundsPixels), p.Pose);
+                // PlanarReflection rendered a part holding the water's bounds, and drew nothing outside that part.
+                Assert.That(p.Part.xMin, Is.LessThanOrEqualTo((int)p.WaterPixels.xMin), p.Pose);
+                Assert.That(p.Part.yMin, Is.LessThanOrEqualTo((int)p.WaterPixels.yMin), p.Pose);
+                Assert.That(p.Part.xMax, Is.GreaterThanOrEqualTo((int)p.WaterPixels.xMax), p.Pose);
+                Assert.That(p.Part.yMax, Is.GreaterThanOrEqualTo((int)p.WaterPixels.yMax), p.Pose);
+                Assert.That(p.PixelsDrawn, Is.LessThanOrEqualTo(p.PartPixels), p.Pose);
             }
-            // From far away the water is a small part of the view.
+            // From far away the water is a small part of the view, and only about that part is rendered.
             var far = poses.Single(p => p.Pose == "far");
             Assert.That(far.BoundsPixels, Is.LessThan(32 * 64 / 2));
+            Assert.That(far.PartPixels, Is.LessThan(32 * 64 / 2));
         }
     }
 }

@@ -298,6 +298,24 @@ namespace SailingPlus.ARWater.Tools.Tests.Parity
             (from k in Each(0f, 0.2f, 0.35f, 1f) from alpha in Each(-0.5f, 0f, 0.5f, 1f, 2f) select R(k, alpha)).ToList(),
             r => Expected.Of(ShaderReference.ReflectionCover(r[0], r[1])));
 
+        // The package's own remap (ReflectionViewport.TextureUV) of screen UVs inside, on the edges of and beyond the
+        // parts it renders: the whole texture, a centred part, one at a corner, a one-texel sliver.
+        public static ParityCase ReflectionTextureUV()
+        {
+            var full = new UnityEngine.Vector2Int(540, 1200);
+            var parts = new[] { new UnityEngine.RectInt(0, 0, 540, 1200), new UnityEngine.RectInt(68, 300, 340, 525), new UnityEngine.RectInt(476, 1125, 64, 75), new UnityEngine.RectInt(17, 600, 1, 1) };
+            var records = (from part in parts
+                           let t = ReflectionViewport.UVTransform(part, full)
+                           from u in Each(-0.1f, 0f, 0.126f, 0.5f, 0.999f, 1f)
+                           from v in Each(0f, 0.25f, 0.5001f, 0.9375f, 1f, 1.2f)
+                           select R(u, v, 0f, 0f, t.x, t.y, t.z, t.w)).ToList();
+            return new ParityCase("ARWaterReflectionTextureUV", ShaderFunction.ReflectionTextureUV, Tolerance.Float, records, r =>
+            {
+                UnityEngine.Vector2 uv = ReflectionViewport.TextureUV(new UnityEngine.Vector2(r[0], r[1]), new UnityEngine.Vector4(r[4], r[5], r[6], r[7]));
+                return Expected.Of(uv.x, uv.y);
+            });
+        }
+
         // Views from above, tilted, straight down and grazing; lights as the preview's window, overhead, low ahead,
         // below the horizon and straight behind the surface (l = -v: no half vector). Per view and light the grid's
         // water normals plus the half vector itself and two normals 1 and 4 degrees off it, so the sharp lobes
@@ -410,7 +428,7 @@ namespace SailingPlus.ARWater.Tools.Tests.Parity
             RefractionUV(), ReflectionUV(), FresnelSchlick(), AnalyticBackgroundHit(), BackgroundUV(),
             CausticsRay(), SunMapUV(), CausticsLit(), Specular(),
             DepthTestPosition(), Thickness(), DepthEdge(), DepthRefraction(), AbsorbedCover(), DepthKnown(),
-            UnleakedUV(), OutlineFade(), ReflectionCover(),
+            UnleakedUV(), OutlineFade(), ReflectionCover(), ReflectionTextureUV(),
         };
     }
 }

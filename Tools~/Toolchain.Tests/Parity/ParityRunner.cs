@@ -101,5 +101,6 @@ namespace SailingPlus.ARWater.Tools.Tests.Parity
         UnleakedUV = 23,
         OutlineFade = 24,
         ReflectionCover = 25,
+        ReflectionTextureUV = 26,
     }
 }

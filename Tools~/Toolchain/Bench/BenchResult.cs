@@ -10,7 +10,8 @@ namespace SailingPlus.ARWater.Tools.Bench
         public BenchConfiguration Configuration;
         public FrameStatistics Frame;                          // milliseconds per frame, the passes a phone runs
         public IReadOnlyList<(string Pass, double MedianMs)> Passes = Array.Empty<(string, double)>();
-        public int ReflectionWidth, ReflectionHeight;          // 0 when there is no reflection pass
+        public int ReflectionWidth, ReflectionHeight;          // the texture rendered; 0 when there is no reflection pass
+        public int ReflectionFullWidth, ReflectionFullHeight;  // the full texture it is a part of (ReflectionViewport)
         public long ReflectionPixelsDrawn;                     // pixels of the reflection target written by the pass
         public string ReflectionNote;                          // why the reflection pass was skipped, if it was
         public long WaterFragments = -1, CausticsFragments = -1; // pixels each shades (FrameResult, Captures.Coverage)
@@ -34,9 +35,11 @@ namespace SailingPlus.ARWater.Tools.Bench
     public sealed class ReflectionAtPose
     {
         public string Pose;
-        public int TextureWidth, TextureHeight;      // 0: the reflection was skipped (Note says why)
-        public long PixelsDrawn;                     // coverage of the reflection pass today (whole texture)
-        public long PixelsDrawnInBounds;             // of those, inside the water's bounds: what a scissored pass draws
+        public int TextureWidth, TextureHeight;      // the full reflection texture; 0: the reflection was skipped (Note says why)
+        public UnityEngine.RectInt Part;             // the part of it PlanarReflection rendered (ReflectionViewport)
+        public long PixelsDrawn;                     // coverage of the reflection pass
+        public long PixelsDrawnInBounds;             // of those, inside the water's bounds
+        public long PartPixels => (long)Part.width * Part.height;
         public bool WaterInView;
         public UnityEngine.Rect WaterPixels;         // the water's screen bounds in the texture's pixels
         public string Note;

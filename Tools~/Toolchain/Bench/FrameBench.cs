@@ -96,8 +96,9 @@ namespace SailingPlus.ARWater.Tools.Bench
                 var at = new ReflectionAtPose { Pose = pose.Name, WaterInView = frame.WaterInView, Note = frame.ReflectionNote };
                 if (frame.ReflectionRendered && frame.Reflection != null)
                 {
-                    at.TextureWidth = frame.Reflection.Width;
-                    at.TextureHeight = frame.Reflection.Height;
+                    at.TextureWidth = frame.ReflectionFullSize.x;
+                    at.TextureHeight = frame.ReflectionFullSize.y;
+                    at.Part = frame.ReflectionPart;
                     at.PixelsDrawn = CoveredPixels(frame.Reflection);
                     if (frame.WaterInView)
                     {
@@ -211,8 +212,10 @@ namespace SailingPlus.ARWater.Tools.Bench
                     {
                         if (frame.ReflectionRendered && frame.Reflection != null)
                         {
-                            t.ReflectionWidth = frame.Reflection.Width;
-                            t.ReflectionHeight = frame.Reflection.Height;
+                            t.ReflectionWidth = frame.ReflectionPart.width;
+                            t.ReflectionHeight = frame.ReflectionPart.height;
+                            t.ReflectionFullWidth = frame.ReflectionFullSize.x;
+                            t.ReflectionFullHeight = frame.ReflectionFullSize.y;
                             t.ReflectionPixelsDrawn = CoveredPixels(frame.Reflection);
                         }
                         else

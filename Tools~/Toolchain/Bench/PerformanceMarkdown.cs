@@ -205,7 +205,9 @@ namespace SailingPlus.ARWater.Tools.Bench
             {
                 var timing = r.TimingOf(c);
                 if (timing == null) { t.Add($"`{c.Id}`", None, None, None, None, None, None, None, None, "not timed"); continue; }
-                string size = timing.ReflectionWidth > 0 ? $"{timing.ReflectionWidth}x{timing.ReflectionHeight}" : c.ReflectionPass ? "skipped: " + timing.ReflectionNote : "none";
+                bool part = timing.ReflectionFullWidth > 0 && (timing.ReflectionFullWidth, timing.ReflectionFullHeight) != (timing.ReflectionWidth, timing.ReflectionHeight);
+                string size = timing.ReflectionWidth > 0 ? $"{timing.ReflectionWidth}x{timing.ReflectionHeight}" + (part ? $" of {timing.ReflectionFullWidth}x{timing.ReflectionFullHeight}" : "")
+                    : c.ReflectionPass ? "skipped: " + timing.ReflectionNote : "none";
                 long total = (long)timing.ReflectionWidth * timing.ReflectionHeight;
                 string drawn = total > 0 ? $"{I(timing.ReflectionPixelsDrawn)} ({F(100.0 * timing.ReflectionPixelsDrawn / total, 1)} %)" : None;
                 var others = timing.Passes.Where(p => !p.Pass.StartsWith(WaterPass, StringComparison.Ordinal) && !p.Pass.StartsWith(ReflectionPass, StringComparison.Ordinal));
@@ -220,23 +222,26 @@ namespace SailingPlus.ARWater.Tools.Bench
         public static string ReflectionBoundsSection(BenchResult r)
         {
             var sb = new StringBuilder();
-            sb.Append("The reflection pass renders its whole texture today, whatever part of the screen the water covers. The water only " +
-                      "samples it within its own screen bounds (`ScreenBounds.TryCompute`: the water quad clipped to the main camera's view, " +
-                      "grown by the material's `_ReflectionDistortion`, the largest offset of the reflection lookup), so that rectangle of the " +
-                      "texture is all a pass needs. Per pose of the preview, `reflection` configuration: the pixels the pass draws today " +
-                      "(coverage of the texture) against that rectangle, and the pixels drawn within it: what a pass scissored to it would draw " +
-                      "(a bounding box, so it can hold more pixels than the pass draws where the water is seen at a slant). Rendering into just that viewport needs the matching UV remap in " +
-                      "`Water.shader`, which is not done yet: the pass below still draws the whole texture.\n\n");
+            sb.Append("`PlanarReflection` renders only the part of its texture the water samples (`ReflectionViewport`): the water's " +
+                      "screen bounds (`ScreenBounds.TryCompute`: the water quad clipped to the main camera's view, grown by the material's " +
+                      "`_ReflectionDistortion`, the largest offset of the reflection lookup), one texel of padding, its size snapped up to " +
+                      $"1/{ReflectionViewport.GridCells} of the full texture per axis, rendered into a texture of that size with the projection " +
+                      "cropped to it; `Water.shader` remaps its screen UV with `_ReflectionUVTransform`. Per pose of the preview, `reflection` " +
+                      "configuration: the part rendered against the water's bounds, the pixels the pass draws (coverage) and how many of " +
+                      "them lie outside the bounds (the padding and the snapping).\n\n");
             if (r.ReflectionByPose.Count == 0) { sb.Append("Not measured in this run (no frames).\n"); return sb.ToString(); }
-            var t = new MarkdownTable("pose", "reflection texture", "pixels drawn today>", "water's bounds in it (px)", "bounds pixels>", "drawn within the bounds>", "within / today>");
+            var t = new MarkdownTable("pose", "full texture", "part rendered (px)", "part pixels>", "water's bounds (px)", "bounds pixels>",
+                "pixels drawn>", "drawn outside the bounds>", "part / bounds>");
             foreach (var p in r.ReflectionByPose)
             {
-                if (p.TextureWidth == 0) { t.Add(p.Pose, "skipped: " + (p.Note ?? "not rendered"), None, None, None, None, None); continue; }
+                if (p.TextureWidth == 0) { t.Add(p.Pose, "skipped: " + (p.Note ?? "not rendered"), None, None, None, None, None, None, None); continue; }
                 long total = (long)p.TextureWidth * p.TextureHeight;
+                string part = $"x {I(p.Part.xMin)}..{I(p.Part.xMax)}, y {I(p.Part.yMin)}..{I(p.Part.yMax)}";
                 string rect = p.WaterInView ? $"x {I((int)p.WaterPixels.xMin)}..{I((int)p.WaterPixels.xMax)}, y {I((int)p.WaterPixels.yMin)}..{I((int)p.WaterPixels.yMax)}" : "not in view";
-                t.Add(p.Pose, $"{p.TextureWidth}x{p.TextureHeight}", $"{I(p.PixelsDrawn)} ({F(100.0 * p.PixelsDrawn / total, 1)} %)", rect,
-                    $"{I(p.BoundsPixels)} ({F(100.0 * p.BoundsPixels / total, 1)} %)", I(p.PixelsDrawnInBounds),
-                    p.PixelsDrawn > 0 ? F((double)p.PixelsDrawnInBounds / p.PixelsDrawn, 2) : None);
+                t.Add(p.Pose, $"{p.TextureWidth}x{p.TextureHeight}", part, $"{I(p.PartPixels)} ({F(100.0 * p.PartPixels / total, 1)} %)", rect,
+                    $"{I(p.BoundsPixels)} ({F(100.0 * p.BoundsPixels / total, 1)} %)", I(p.PixelsDrawn),
+                    p.WaterInView ? I(p.PixelsDrawn - p.PixelsDrawnInBounds) : None,
+                    p.BoundsPixels > 0 ? F((double)p.PartPixels / p.BoundsPixels, 2) : None);
             }
             sb.Append(t);
             return sb.ToString();

@@ -158,11 +158,15 @@ namespace SailingPlus.ARWater.Tools.Preview
         public Image CameraImage;
         public Image Depth;              // RGB = millimetres / 65535 (0 = no depth), as a 16-bit PNG stores it
         public Image CameraFeed;
-        public Image Reflection;
+        public Image Reflection;         // the reflection as the water reads it: the rendered part in the full texture
         public Image OpaqueTexture;
         public float[] CausticsLayer;    // linear RGBA per pixel, rows top first: what the caustics fragments output
         public UnityCamera Camera;
         public bool ReflectionRendered;
+        // The reflection texture PlanarReflection rendered (Reflection) is ReflectionPart of a full texture of
+        // ReflectionFullSize (ReflectionViewport): the part the water reads.
+        public UnityEngine.Vector2Int ReflectionFullSize;
+        public UnityEngine.RectInt ReflectionPart;
         public string ReflectionNote;    // why the planar reflection was skipped, if it was
         public CameraFeedReaders FeedReaders;   // what read the camera-feed copy (None: ARCameraFeed skipped it)
         public IReadOnlyList<string> PackageLog; // what the package's components logged while they decided the frame

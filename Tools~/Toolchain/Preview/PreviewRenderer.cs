@@ -45,6 +45,15 @@ namespace SailingPlus.ARWater.Tools.Preview
             // URP's depth texture (_CameraDepthTexture), made on first use.
             public GpuTexture EnvironmentDepth, DepthTexture;
 
+            public void SizeReflection(GpuContext gpu, int width, int height)
+            {
+                if (Reflection.Width == width && Reflection.Height == height) return;
+                Reflection.Dispose();
+                ReflectionDepth.Dispose();
+                Reflection = gpu.CreateTexture(width, height, ColorFormat);
+                ReflectionDepth = gpu.CreateTexture(width, height, DepthFormat);
+            }
+
             public void Dispose()
             {
                 foreach (var t in new[] { WorldColor, WorldDepth, CameraImage, Feed, Reflection, ReflectionDepth, Color, Depth, Opaque, Output, CausticsLayer, EnvironmentDepth, DepthTexture }) t?.Dispose();
@@ -197,6 +206,8 @@ namespace SailingPlus.ARWater.Tools.Preview
             globalTextures["_ARWaterCameraFeedTex"] = _targets.Feed;
 
             var water = WaterMaterial(settings, package);
+            // The planted fault renders the whole texture from the main camera's view.
+            if (settings.Fault == PlantedFault.ReflectionNotMirrored) water.Set("_ReflectionUVTransform", 1f, 1f, 0f, 0f);
             // The water's part of this camera's view, which is all of the reflection texture the water samples
             // (ScreenBounds; the bench compares it with what the reflection pass draws).
             {
@@ -215,6 +226,10 @@ namespace SailingPlus.ARWater.Tools.Preview
             {
                 if (reflects)
                 {
+                    // The texture PlanarReflection rendered into: the part of the full one the water reads.
+                    _samplers.Remove(_targets.Reflection);
+                    _targets.SizeReflection(_gpu, mirror.PixelWidth, mirror.PixelHeight);
+                    _samplers[_targets.Reflection] = SamplerDesc.LinearClamp;
                     Timed(timings, "planar reflection (mirrored camera)", cmd =>
                     {
                         BeginCameraPass(cmd, _targets.Reflection, _targets.ReflectionDepth,
@@ -228,6 +243,11 @@ namespace SailingPlus.ARWater.Tools.Preview
                     });
                     water.SetTexture("_ReflectionTex", _targets.Reflection);
                     result.ReflectionRendered = true;
+                    // Where that part lies in the full texture, from the remap the water got (ReflectionViewport.UVTransform).
+                    float[] uv = water.Get("_ReflectionUVTransform");
+                    int pw = _targets.Reflection.Width, ph = _targets.Reflection.Height;
+                    result.ReflectionFullSize = new Vector2Int((int)Math.Round(uv[0] * pw), (int)Math.Round(uv[1] * ph));
+                    result.ReflectionPart = new RectInt((int)Math.Round(-uv[2] * pw), (int)Math.Round(-uv[3] * ph), pw, ph);
                 }
                 else
                 {
@@ -298,7 +318,9 @@ namespace SailingPlus.ARWater.Tools.Preview
             result.Frame = ReadSrgbImage(_targets.Output, false);
             if ((settings.Capture & Captures.CameraImage) != 0) result.CameraImage = ReadSrgbImage(_targets.CameraImage, true);
             if ((settings.Capture & Captures.CameraFeed) != 0) result.CameraFeed = ReadSrgbImage(_targets.Feed, true);
-            if ((settings.Capture & Captures.Reflection) != 0) result.Reflection = ReadLinearImage(_targets.Reflection);
+            if ((settings.Capture & Captures.Reflection) != 0)
+                result.Reflection = result.ReflectionRendered ? InFullTexture(ReadLinearImage(_targets.Reflection), result.ReflectionPart, result.ReflectionFullSize)
+                    : ReadLinearImage(_targets.Reflection);
             if ((settings.Capture & Captures.OpaqueTexture) != 0 && settings.OpaqueTexture) result.OpaqueTexture = ReadLinearImage(_targets.Opaque);
             timings.Add(new PassTiming("readback", sw.Elapsed.TotalMilliseconds));
 
@@ -709,7 +731,6 @@ namespace SailingPlus.ARWater.Tools.Preview
             var reflectionSize = ReflectionTextureSize.Compute(s.Width, s.Height, s.ReflectionScale);
             if (_targets != null && _targets.Width == s.Width && _targets.Height == s.Height && _targets.Supersampling == s.CameraSupersampling
                 && _targets.Feed.Width == feedSize.x && _targets.Feed.Height == feedSize.y
-                && _targets.Reflection.Width == reflectionSize.x && _targets.Reflection.Height == reflectionSize.y
                 && _targets.Opaque.Width == Math.Max(1, s.Width / s.OpaqueDownsampling) && _targets.Opaque.Height == Math.Max(1, s.Height / s.OpaqueDownsampling))
                 return;
             _targets?.Dispose();
@@ -730,6 +751,22 @@ namespace SailingPlus.ARWater.Tools.Preview
             };
             foreach (var t in new[] { _targets.WorldColor, _targets.CameraImage, _targets.Feed, _targets.Reflection, _targets.Color, _targets.Opaque })
                 _samplers[t] = SamplerDesc.LinearClamp;
+        }
+
+        // The rendered part of the reflection placed in the full texture it is part of (transparent black elsewhere): the
+        // texture as the water's screen UV reads it. Rows top first; the part's rectangle is y up.
+        static Image InFullTexture(Image part, RectInt rect, Vector2Int full)
+        {
+            var image = new Image(full.x, full.y);
+            int top = full.y - rect.y - rect.height;
+            for (int y = 0; y < part.Height; y++)
+                for (int x = 0; x < part.Width; x++)
+                {
+                    int fx = rect.x + x, fy = top + y;
+                    if (fx < 0 || fy < 0 || fx >= full.x || fy >= full.y) continue;
+                    for (int c = 0; c < 4; c++) image[fx, fy, c] = part[x, y, c];
+                }
+            return image;
         }
 
         // An sRGB texture as displayed: bytes / 255, rows top first (flip: render textures have v = 0 at the bottom).
