@@ -7,12 +7,12 @@
 // plane as the planar tier's background quad shows it (same pose, size and UV layout), so both tiers
 // reflect the same picture. A low tier that needs no second camera.
 
-// plane = (n.xyz, d) with unit n towards the camera: points p on it satisfy dot(n, p) + d = 0.
+// plane = (n.xyz, d) with unit n towards the camera: points p on it satisfy dot(n, p) + d = 0. incidentWS: the unit
+// view ray from the camera to the water point (the pass's -viewDirWS, not normalised again here).
 // Returns xyz = hit point, w = 1 when the reflected ray meets the plane in front of the water point, else 0.
-float4 ARWaterAnalyticBackgroundHit(float3 positionWS, float3 cameraPositionWS, half3 normalWS, float4 plane)
+float4 ARWaterAnalyticBackgroundHit(float3 positionWS, float3 incidentWS, half3 normalWS, float4 plane)
 {
-    float3 incident = normalize(positionWS - cameraPositionWS);
-    float3 reflected = reflect(incident, float3(normalWS));
+    float3 reflected = reflect(incidentWS, float3(normalWS));
     float towards = -dot(plane.xyz, reflected);          // > 0: the ray heads into the plane
     float side = dot(plane.xyz, positionWS) + plane.w;     // > 0: the water point is on the camera side
     float t = side / max(towards, 1e-5);

@@ -161,7 +161,7 @@ half4 WaterPassFragment(Varyings input) : SV_Target
     half3 reflection = reflected.rgb;
     k = ARWaterReflectionCover(k, reflected.a);
   #else
-    float4 hit = ARWaterAnalyticBackgroundHit(input.positionWS, _WorldSpaceCameraPos, normalWS, _BackgroundPlane);
+    float4 hit = ARWaterAnalyticBackgroundHit(input.positionWS, -viewDirWS, normalWS, _BackgroundPlane);
     float3 image = ARWaterBackgroundUV(hit.xyz, _BackgroundU, _BackgroundV, _BackgroundFade);
     half3 reflection = SAMPLE_TEXTURE2D(_ARWaterCameraFeedTex, sampler_ARWaterCameraFeedTex, image.xy).rgb;
     // Where the reflected ray misses the background or meets it off the quad there is nothing to reflect:
