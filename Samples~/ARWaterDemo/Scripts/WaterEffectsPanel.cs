@@ -99,38 +99,53 @@ namespace SailingPlus.ARWater.Samples.ARWaterDemo
             var captionRect = new Rect(x, y, caption, row * 0.9f);
             var choiceRect = new Rect(x + caption, y, inner - caption, row * 0.9f);
 
-            NextRow(ref captionRect, ref choiceRect, row);
-            GUI.Label(captionRect, "Quality", _label);
-            int quality = GUI.Toolbar(choiceRect, (int)_water.quality, s_Quality, _button);
-            if (quality != (int)_water.quality) _water.quality = (WaterQuality)quality;
-
-            NextRow(ref captionRect, ref choiceRect, row);
-            GUI.Label(captionRect, "Distortion", _label);
-            bool distortion = GUI.Toolbar(choiceRect, _water.distortion ? 1 : 0, s_OffOn, _button) == 1;
-            if (distortion != _water.distortion) _water.distortion = distortion;
-
-            NextRow(ref captionRect, ref choiceRect, row);
-            GUI.Label(captionRect, "Refraction", _label);
-            bool refraction = GUI.Toolbar(choiceRect, _water.refraction ? 1 : 0, s_OffOn, _button) == 1;
-            if (refraction != _water.refraction) _water.refraction = refraction;
-
-            NextRow(ref captionRect, ref choiceRect, row);
-            GUI.Label(captionRect, "Reflection", _label);
-            int reflection = GUI.Toolbar(choiceRect, (int)_water.reflection, s_Reflection, _button);
-            if (reflection != (int)_water.reflection) _water.reflection = (ReflectionMode)reflection;
-
-            NextRow(ref captionRect, ref choiceRect, row);
-            GUI.Label(captionRect, "Caustics", _label);
-            bool caustics = GUI.Toolbar(choiceRect, _water.caustics ? 1 : 0, s_OffOn, _button) == 1;
-            if (caustics != _water.caustics) _water.caustics = caustics;
+            Row(Setting.Quality, "Quality", s_Quality, ref captionRect, ref choiceRect, row);
+            Row(Setting.Distortion, "Distortion", s_OffOn, ref captionRect, ref choiceRect, row);
+            Row(Setting.Refraction, "Refraction", s_OffOn, ref captionRect, ref choiceRect, row);
+            Row(Setting.Reflection, "Reflection", s_Reflection, ref captionRect, ref choiceRect, row);
+            Row(Setting.Caustics, "Caustics", s_OffOn, ref captionRect, ref choiceRect, row);
 
             GUI.Label(new Rect(x, captionRect.yMax + row * 0.1f, inner, row * StatusRows), _status, _label);
         }
 
-        static void NextRow(ref Rect caption, ref Rect choice, float row)
+        // One setting's row: its caption and a toolbar of its choices, which Select applies.
+        void Row(Setting setting, string caption, GUIContent[] choices, ref Rect captionRect, ref Rect choiceRect, float row)
         {
-            caption.y += row;
-            choice.y += row;
+            captionRect.y += row;
+            choiceRect.y += row;
+            GUI.Label(captionRect, caption, _label);
+            Select(setting, GUI.Toolbar(choiceRect, Selected(setting), choices, _button));
+        }
+
+        // The choice a setting's toolbar shows: the quality tier (Low, Medium, High), Off/On, or the reflection mode
+        // (Off, Planar, Analytic), as the water has it now. -1 without a water.
+        public int Selected(Setting setting)
+        {
+            if (_water == null) return -1;
+            switch (setting)
+            {
+                case Setting.Quality: return (int)_water.quality;
+                case Setting.Distortion: return _water.distortion ? 1 : 0;
+                case Setting.Refraction: return _water.refraction ? 1 : 0;
+                case Setting.Reflection: return (int)_water.reflection;
+                case Setting.Caustics: return _water.caustics ? 1 : 0;
+                default: return -1;
+            }
+        }
+
+        // What a press on a setting's toolbar does: the water takes the choice if it differs (each setter rebuilds the
+        // material's keywords). Choices outside the toolbar's are ignored, as the toolbar cannot produce them.
+        public void Select(Setting setting, int choice)
+        {
+            if (_water == null || choice == Selected(setting) || choice < 0) return;
+            switch (setting)
+            {
+                case Setting.Quality: if (choice < s_Quality.Length) _water.quality = (WaterQuality)choice; break;
+                case Setting.Distortion: if (choice < s_OffOn.Length) _water.distortion = choice == 1; break;
+                case Setting.Refraction: if (choice < s_OffOn.Length) _water.refraction = choice == 1; break;
+                case Setting.Reflection: if (choice < s_Reflection.Length) _water.reflection = (ReflectionMode)choice; break;
+                case Setting.Caustics: if (choice < s_OffOn.Length) _water.caustics = choice == 1; break;
+            }
         }
 
         static bool Same(WaterEffects a, WaterEffects b)

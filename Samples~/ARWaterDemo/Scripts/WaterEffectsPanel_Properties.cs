@@ -4,6 +4,9 @@ namespace SailingPlus.ARWater.Samples.ARWaterDemo
 {
     public sealed partial class WaterEffectsPanel
     {
+        // The panel's rows, top to bottom.
+        public enum Setting { Quality, Distortion, Refraction, Reflection, Caustics }
+
         [SerializeField, Tooltip("The water whose quality tier and effects the panel switches.")]
         WaterSurface _water = default;
 

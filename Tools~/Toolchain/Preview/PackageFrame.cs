@@ -11,11 +11,13 @@ using SailingPlus.ARWater.AR;
 
 namespace SailingPlus.ARWater.Tools.Preview
 {
-    // The package's components decide a preview frame: the package's prefab (Prefabs/ARWater.prefab) instantiated on the
-    // emulated engine with the frame's settings as its components' own settings, under an AR camera posed as the
-    // simulated phone, played to the frame's time. What WaterSurface, PlanarReflection, BackgroundPlane and
-    // CausticsPlane set (materials, keywords, the mirrored camera, the background plane's pose) is what the preview
-    // then draws; the preview supplies only the room, the camera image and the Vulkan renderer.
+    // What the package's components set for one frame, read from the live engine: the materials, keywords, the
+    // mirrored camera, the background plane's pose, the water's placement. The stills (Play) make one short engine
+    // session per frame with the package's prefab (Prefabs/ARWater.prefab) configured from the frame's settings,
+    // under an AR camera posed as the simulated phone, played to the frame's time; preview --play (SamplePlay)
+    // captures every frame of one session of the sample scene. What WaterSurface, PlanarReflection, BackgroundPlane
+    // and CausticsPlane set is what the preview then draws; the preview supplies only the room, the camera image
+    // and the Vulkan renderer.
     public sealed class PackageFrame
     {
         const string Prefab = "Prefabs/ARWater.prefab";
@@ -32,10 +34,18 @@ namespace SailingPlus.ARWater.Tools.Preview
             public bool InvertCulling;
         }
 
+        public bool WaterDrawn;                   // the water's object active and its WaterSurface enabled (before a tap: not)
+        public Matrix4x4 WaterToWorld;            // the water's transform (where a tap placed it, as a pinch scaled it)
+        public Vector2 WaterSize;                 // WaterSurface.size: the water's mesh in its own units
+        public Vector2 WaterWorldSize;            // WaterSurface.worldSize: its extent in metres
+        public Effects Effects;                   // WaterSurface.effects: what runs of what the effects panel chose
+        public EnvironmentDepthLevel DepthLevel;        // what ARWaterDepth (or the stills, standing in for it) published for the AR camera
+        public float ReflectionScale;             // PlanarReflection.textureScale
         public UMaterial Water;                   // WaterSurface.runtimeMaterial as the AR camera rendered with it
         public UMaterial Caustics;                // CausticsPlane.runtimeMaterial (drawn only in the plane mode)
         public bool CausticsPlaneDrawn;
-        public Matrix4x4 CausticsTransform;
+        public Matrix4x4 CausticsTransform;       // the caustics quad's position and rotation
+        public Vector2 CausticsSize;              // and its extent in metres
         public ReflectionDecision Reflection;
         public RenderedCamera Mirror;            // the reflection camera, when it rendered
         public Pose BackgroundPose;              // the background plane as BackgroundPlane placed it for that camera
@@ -43,6 +53,7 @@ namespace SailingPlus.ARWater.Tools.Preview
         public CameraFeedReaders FeedReaders;    // what reported reading the camera feed while the cameras rendered
         public readonly List<string> Log = new List<string>();
 
+        // The cameras the emulated pipeline renders in a frame, recorded instead of drawn (the preview draws them).
         sealed class Recorder : RenderLoop.ICameraRenderer
         {
             public readonly List<RenderedCamera> Cameras = new List<RenderedCamera>();
@@ -63,58 +74,62 @@ namespace SailingPlus.ARWater.Tools.Preview
             }
         }
 
-        static AssetLoader Loader => s_Loader ??= EmulatedPackage.NewLoader();
-
-        public static PackageFrame Play(FrameSettings s, UnityCamera phone, Vector3 waterCentre, Vector2 waterSize, bool depthTexture,
-            ShaderPass waterPass, ShaderPass causticsPass)
+        // One emulated engine session in Play Mode: every message logged, and the cameras each frame rendered. Disposing
+        // it restores the renderer and resets the engine.
+        public sealed class Session : IDisposable
         {
-            var frame = new PackageFrame();
-            var recorder = new Recorder();
-            Action<LogType, string, Object> log = (type, message, context) => frame.Log.Add(type + ": " + message);
-            RenderLoop.ICameraRenderer savedRenderer = RenderLoop.cameraRenderer;
-            Engine.Reset();
-            PlayModeEntry.Enter();
-            Logging.written += log;
-            try
+            readonly Recorder _recorder = new Recorder();
+            readonly RenderLoop.ICameraRenderer _savedRenderer;
+            readonly Action<LogType, string, Object> _log;
+            int _rendered = -1;
+
+            public readonly List<(int Frame, LogType Type, string Message)> Log = new List<(int, LogType, string)>();
+
+            public Session()
             {
-                Screen.SetSize(s.Width, s.Height);
-                var rendererData = ScriptableObject.CreateInstance<UniversalRendererData>();
-                UniversalRenderPipelineAsset pipeline = UniversalRenderPipelineAsset.Create(rendererData);
-                pipeline.supportsCameraOpaqueTexture = s.OpaqueTexture;
-                pipeline.supportsCameraDepthTexture = depthTexture;
-                GraphicsSettings.defaultRenderPipeline = pipeline;
+                _savedRenderer = RenderLoop.cameraRenderer;
+                Engine.Reset();
+                PlayModeEntry.Enter();
+                _log = (type, message, context) => Log.Add((Time.frameCount, type, message));
+                Logging.written += _log;
+                RenderLoop.cameraRenderer = _recorder;
+            }
 
-                GameObject waterObject = Object.Instantiate(Loader.LoadPrefabAsset(Prefab));
-                waterObject.SetActive(false);
-                Configure(waterObject, s, waterCentre, waterSize, waterPass, causticsPass);
+            public static AssetLoader Loader => s_Loader ??= EmulatedPackage.NewLoader();
 
-                var cameraObject = new GameObject("AR Camera", typeof(Camera), typeof(UniversalAdditionalCameraData)) { tag = "MainCamera" };
-                var camera = cameraObject.GetComponent<Camera>();
-                cameraObject.transform.SetPositionAndRotation(phone.Position, phone.Rotation);
-                camera.nearClipPlane = phone.Near;
-                camera.farClipPlane = phone.Far;
-                camera.projectionMatrix = phone.Projection;
-                // The preview stands in for ARWaterDepth here: the level it would publish for this camera.
-                EnvironmentDepth.Publish(cameraObject, camera, s.EnvironmentDepth);
+            // One player-loop frame; what it rendered is what Capture reads.
+            public void Frame(float step)
+            {
+                _recorder.Cameras.Clear();
+                _rendered = Time.frameCount + 1;
+                PlayerLoop.Frame(step);
+            }
 
-                waterObject.SetActive(true);
-                RenderLoop.cameraRenderer = recorder;
-                // Two frames: the components start and register, then the frame at the settings' time (exactly, in
-                // double: the water clock reads Time.timeAsDouble).
-                PlayerLoop.time = Math.Max(0.0, s.Time - 2.0 * Step);
-                PlayerLoop.Frame(Step);
-                recorder.Cameras.Clear();
-                PlayerLoop.time = s.Time - Step;
-                int rendered = Time.frameCount + 1;
-                PlayerLoop.Frame(Step);
-
+            // What the components under waterObject set for arCamera in the last frame.
+            public PackageFrame Capture(GameObject waterObject, Camera arCamera)
+            {
+                var frame = new PackageFrame();
+                foreach (var entry in Log) frame.Log.Add(entry.Type + ": " + entry.Message);
                 var water = waterObject.GetComponent<WaterSurface>();
                 var reflection = waterObject.GetComponent<PlanarReflection>();
                 var caustics = waterObject.GetComponentInChildren<CausticsPlane>(true);
                 var background = waterObject.GetComponentInChildren<BackgroundPlane>(true);
+                frame.WaterDrawn = water.isActiveAndEnabled;
+                frame.WaterToWorld = water.transform.localToWorldMatrix;
+                frame.WaterSize = water.size;
+                frame.WaterWorldSize = water.worldSize;
+                // What runs: the toggles as the quality tier caps them.
+                WaterEffects runs = water.effects;
+                frame.Effects = new Effects
+                {
+                    Distortion = runs.distortion, Refraction = runs.refraction, Reflection = runs.reflection,
+                    Caustics = runs.caustics, CausticsTarget = water.causticsTarget,
+                };
+                frame.DepthLevel = EnvironmentDepth.For(arCamera);
+                frame.ReflectionScale = reflection.textureScale;
                 frame.Water = water.runtimeMaterial != null ? new UMaterial(water.runtimeMaterial) : null;
                 frame.Reflection = reflection.lastDecision;
-                foreach (RenderedCamera c in recorder.Cameras)
+                foreach (RenderedCamera c in _recorder.Cameras)
                     if (PlanarReflection.IsReflectionCamera(c.Camera)) frame.Mirror = c;
                 if (frame.Reflection != ReflectionDecision.Render) frame.Mirror = null;
                 if (caustics != null)
@@ -123,6 +138,8 @@ namespace SailingPlus.ARWater.Tools.Preview
                     frame.CausticsPlaneDrawn = caustics.isActive;
                     Transform t = caustics.transform;
                     frame.CausticsTransform = Matrix4x4.TRS(t.position, t.rotation, Vector3.one);
+                    // The plane's mesh spans the water's world size (CausticsPlacement.MeshSize undoes its own scale).
+                    frame.CausticsSize = water.worldSize;
                 }
                 if (background != null)
                 {
@@ -130,14 +147,49 @@ namespace SailingPlus.ARWater.Tools.Preview
                     frame.BackgroundPose = new Pose(t.position, t.rotation);
                     frame.BackgroundSize = new Vector2(t.lossyScale.x, t.lossyScale.y);
                 }
-                frame.FeedReaders = CameraFeedDemand.lastFrame == rendered ? CameraFeedDemand.lastReaders : CameraFeedReaders.None;
+                frame.FeedReaders = CameraFeedDemand.lastFrame == _rendered ? CameraFeedDemand.lastReaders : CameraFeedReaders.None;
                 return frame;
             }
-            finally
+
+            public void Dispose()
             {
-                Logging.written -= log;
-                RenderLoop.cameraRenderer = savedRenderer;
+                Logging.written -= _log;
+                RenderLoop.cameraRenderer = _savedRenderer;
             }
+        }
+
+        public static PackageFrame Play(FrameSettings s, UnityCamera phone, Vector3 waterCentre, Vector2 waterSize, bool depthTexture,
+            ShaderPass waterPass, ShaderPass causticsPass)
+        {
+            using var session = new Session();
+            Screen.SetSize(s.Width, s.Height);
+            var rendererData = ScriptableObject.CreateInstance<UniversalRendererData>();
+            UniversalRenderPipelineAsset pipeline = UniversalRenderPipelineAsset.Create(rendererData);
+            pipeline.supportsCameraOpaqueTexture = s.OpaqueTexture;
+            pipeline.supportsCameraDepthTexture = depthTexture;
+            GraphicsSettings.defaultRenderPipeline = pipeline;
+
+            GameObject waterObject = Object.Instantiate(Session.Loader.LoadPrefabAsset(Prefab));
+            waterObject.SetActive(false);
+            Configure(waterObject, s, waterCentre, waterSize, waterPass, causticsPass);
+
+            var cameraObject = new GameObject("AR Camera", typeof(Camera), typeof(UniversalAdditionalCameraData)) { tag = "MainCamera" };
+            var camera = cameraObject.GetComponent<Camera>();
+            cameraObject.transform.SetPositionAndRotation(phone.Position, phone.Rotation);
+            camera.nearClipPlane = phone.Near;
+            camera.farClipPlane = phone.Far;
+            camera.projectionMatrix = phone.Projection;
+            // The preview stands in for ARWaterDepth here: the level it would publish for this camera.
+            EnvironmentDepth.Publish(cameraObject, camera, s.EnvironmentDepth);
+
+            waterObject.SetActive(true);
+            // Two frames: the components start and register, then the frame at the settings' time (exactly, in
+            // double: the water clock reads Time.timeAsDouble).
+            PlayerLoop.time = Math.Max(0.0, s.Time - 2.0 * Step);
+            session.Frame(Step);
+            PlayerLoop.time = s.Time - Step;
+            session.Frame(Step);
+            return session.Capture(waterObject, camera);
         }
 
         // The frame's settings as the components' own: the water's toggles, its material (a copy with the overrides),

@@ -30,6 +30,11 @@ namespace SailingPlus.ARWater.Tools.Preview
   --depth                  a phone with depth (ARWaterDepth's Depth Texture level): the background writes the simulated
                            depth image into the depth buffer, URP's depth texture is copied after the opaques, and the
                            water renders its depth tier (_DEPTH); without it, a phone without depth (the paper's)
+  --play SECONDS           instead of the stills: play the sample scene (Samples~/ARWaterDemo) in the emulated engine for
+                           SECONDS (2..600) of simulated time at 30 fps, with a scripted tap on the floor, a pinch and a pass
+                           through the effects panel; writes play.png (every 3rd frame, 10 fps) and play.log (every message
+                           and scripted event with its frame); exits 1 if anything but an info message was logged.
+                           --size, --pose (not walk), --depth and --out apply
   --write-references       re-render the golden-image references (Toolchain.Tests/Preview/ReferenceImages) and exit";
 
         public static int Run(string[] args)
@@ -76,6 +81,7 @@ namespace SailingPlus.ARWater.Tools.Preview
                     return 0;
                 }
                 Directory.CreateDirectory(o.Out);
+                if (o.Play != null) return Play(renderer, o, total);
                 Console.WriteLine($"preview: {renderer.Gpu.DeviceName}, {o.Width}x{o.Height}, {o.DescribeOverrides()}{(o.Depth ? ", with the phone's depth (--depth)" : "")}, output {o.Out}");
 
                 var template = new FrameSettings { Width = o.Width, Height = o.Height, Time = o.Time,
@@ -130,6 +136,38 @@ namespace SailingPlus.ARWater.Tools.Preview
             }
         }
 
+        // --play: the sample scene, one emulated session, its frames and its log.
+        static int Play(PreviewRenderer renderer, Options o, Stopwatch total)
+        {
+            var options = new SamplePlay.Options { Width = o.Width, Height = o.Height, Seconds = o.Play.Value, Depth = o.Depth, Pose = CameraPath.Named(o.Pose) };
+            Console.WriteLine($"preview: playing {SamplePlay.ScenePath} for {options.Seconds.ToString(CultureInfo.InvariantCulture)} s on {renderer.Gpu.DeviceName}, {o.Width}x{o.Height}{(o.Depth ? ", a phone with depth" : "")}, output {o.Out}");
+            SamplePlay.Result result;
+            try
+            {
+                result = SamplePlay.Run(renderer, options, line => Console.WriteLine("preview: " + line));
+            }
+            catch (ArgumentException e)
+            {
+                Console.Error.WriteLine("preview: " + e.Message);
+                return 2;
+            }
+            string animation = Path.Combine(o.Out, "play.png"), log = Path.Combine(o.Out, "play.log");
+            Apng.Write(animation, result.Frames, options.FrameEvery, 30, PngFormat.Rgb8);
+            var lines = new List<string>
+            {
+                $"preview --play: {SamplePlay.ScenePath}, {result.SimulatedSeconds.ToString("0.000", CultureInfo.InvariantCulture)} simulated seconds, {o.Width}x{o.Height}, {result.Frames.Count} frames kept (1 in {options.FrameEvery})",
+                $"water first drawn at frame {result.FirstFrameWithWater}",
+                $"{result.Problems.Count} error(s), exception(s) or warning(s)",
+            };
+            lines.AddRange(result.Log);
+            File.WriteAllLines(log, lines);
+            Console.WriteLine($"preview: wrote play.png ({result.Frames.Count} frames) and play.log to {o.Out} in {total.Elapsed.TotalSeconds:0.0} s");
+            if (result.Problems.Count == 0) return 0;
+            Console.Error.WriteLine($"preview: the sample logged {result.Problems.Count} error(s) or warning(s):");
+            foreach (string p in result.Problems) Console.Error.WriteLine("  " + p);
+            return 1;
+        }
+
         static List<Shot> SelectShots(Options o, FrameSettings template)
         {
             if (o.Shots == "none") return new List<Shot>();
@@ -176,6 +214,7 @@ namespace SailingPlus.ARWater.Tools.Preview
             public bool Walk;
             public Effects Effects = new Effects();
             public bool WriteReferences, Help, Depth;
+            public double? Play;
             readonly List<(string material, string name, float[] values)> _sets = new List<(string, string, float[])>();
 
             public bool WritesCameraImages => Shots == "all";
@@ -224,9 +263,14 @@ namespace SailingPlus.ARWater.Tools.Preview
                         case "--set": o._sets.Add(ParseSet(Value())); break;
                         case "--write-references": o.WriteReferences = true; break;
                         case "--depth": o.Depth = true; break;
+                        case "--play":
+                            o.Play = ParseDouble(a, Value());
+                            if (o.Play < SamplePlay.MinimumSeconds || o.Play > 600.0) throw new ArgumentException($"--play takes {SamplePlay.MinimumSeconds:0} to 600 seconds, not {o.Play.Value.ToString(CultureInfo.InvariantCulture)}");
+                            break;
                         default: throw new ArgumentException("unknown option " + a);
                     }
                 }
+                if (o.Play != null && o.Walk) throw new ArgumentException("--play films from one pose; --pose walk is for the animation");
                 return o;
             }
 

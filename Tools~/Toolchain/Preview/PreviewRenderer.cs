@@ -122,23 +122,48 @@ namespace SailingPlus.ARWater.Tools.Preview
             return (TexturePixels.FromImage(Png.Read(path), srgb), new SamplerDesc(TextureFilter.Linear, wrap));
         }
 
+        // The phone camera of a pose at the frame's size: position, rotation and the AR-like off-centre projection.
+        public static UnityCamera PhoneCamera(CameraPose pose, int width, int height)
+        {
+            var projection = UnityCamera.ArProjection(pose.VerticalFov, (float)width / height, pose.PrincipalOffset, pose.Near, pose.Far);
+            return new UnityCamera(pose.Position, pose.Rotation, projection, pose.Near, pose.Far, width, height);
+        }
+
+        // A still: the package's prefab played for this one frame (PackageFrame.Play), then drawn.
         public FrameResult Render(FrameSettings settings)
         {
             if (settings == null) throw new ArgumentNullException(nameof(settings));
             settings.Validate();
-            var timings = new List<PassTiming>();
-            var result = new FrameResult { Timings = timings };
-            int w = settings.Width, h = settings.Height;
-            EnsureTargets(settings);
-
-            var pose = settings.Pose;
-            var projection = UnityCamera.ArProjection(pose.VerticalFov, (float)w / h, pose.PrincipalOffset, pose.Near, pose.Far);
-            var camera = new UnityCamera(pose.Position, pose.Rotation, projection, pose.Near, pose.Far, w, h);
-            result.Camera = camera;
+            var camera = PhoneCamera(settings.Pose, settings.Width, settings.Height);
             // The package's components decide the frame (materials, keywords, the mirror, the background plane).
             var package = PackageFrame.Play(settings, camera, Scene.WaterCentre, Scene.WaterSize,
                 settings.EnvironmentDepth == EnvironmentDepthLevel.DepthTexture || RefractionDepth(settings), _waterPass, _causticsPass);
+            return Render(settings, camera, package, null);
+        }
+
+        // One frame as the components decided it (package, captured from a live session) for this phone camera.
+        // virtualToWorld: where the preview's virtual objects go (preview --play carries them with the placed water);
+        // null: where the scene has them.
+        public FrameResult Render(FrameSettings settings, UnityCamera camera, PackageFrame package, Matrix4x4? virtualToWorld)
+        {
+            if (settings == null) throw new ArgumentNullException(nameof(settings));
+            if (package == null) throw new ArgumentNullException(nameof(package));
+            settings.Validate();
+            var timings = new List<PassTiming>();
+            var result = new FrameResult { Timings = timings };
+            int w = settings.Width, h = settings.Height;
+            if (camera.PixelWidth != w || camera.PixelHeight != h) throw new ArgumentException($"the camera is {camera.PixelWidth}x{camera.PixelHeight}, the frame {w}x{h}");
+            EnsureTargets(settings);
+
+            var projection = camera.Projection;
+            result.Camera = camera;
             result.PackageLog = package.Log;
+            _waterCentre = package.WaterToWorld.GetColumn(3);
+            _waterWorldSize = package.WaterWorldSize;
+            // The preview's quads are Scene.WaterSize: scaled to the components' sizes, where the components put them.
+            var waterTransform = package.WaterToWorld * Matrix4x4.Scale(new Vector3(package.WaterSize.x / Scene.WaterSize.x, 1f, package.WaterSize.y / Scene.WaterSize.y));
+            var causticsTransform = package.CausticsTransform * Matrix4x4.Scale(new Vector3(package.CausticsSize.x / Scene.WaterSize.x, 1f, package.CausticsSize.y / Scene.WaterSize.y));
+            Matrix4x4 Placed(Renderable item) => virtualToWorld is Matrix4x4 m ? m * item.ObjectToWorld : item.ObjectToWorld;
             var backgroundQuad = new BackgroundQuad(package.BackgroundPose, package.BackgroundSize);
             var globals = Globals();
             var globalTextures = new Dictionary<string, GpuTexture>(StringComparer.Ordinal);
@@ -147,7 +172,7 @@ namespace SailingPlus.ARWater.Tools.Preview
             Timed(timings, "camera image (simulated phone camera)", cmd =>
             {
                 int ss = _targets.Supersampling;
-                var worldCamera = new UnityCamera(pose.Position, pose.Rotation, projection, pose.Near, pose.Far, w * ss, h * ss);
+                var worldCamera = new UnityCamera(camera.Position, camera.Rotation, projection, camera.Near, camera.Far, w * ss, h * ss);
                 BeginCameraPass(cmd, _targets.WorldColor, _targets.WorldDepth, new NVector4(0.02f, 0.02f, 0.02f, 1f), 0f);
                 foreach (var item in Scene.RealWorld) Draw(cmd, item.Material, Mesh(item.Mesh), item.ObjectToWorld, worldCamera, globals, globalTextures, _itemTextures[item]);
                 cmd.EndRenderPass();
@@ -201,9 +226,9 @@ namespace SailingPlus.ARWater.Tools.Preview
             // (ScreenBounds; the bench compares it with what the reflection pass draws).
             {
                 float hx = Scene.WaterSize.x * 0.5f, hz = Scene.WaterSize.y * 0.5f;
-                Vector3 c = Scene.WaterCentre;
                 result.WaterInView = ScreenBounds.TryCompute(camera.Projection * camera.WorldToCamera,
-                    c + new Vector3(-hx, 0f, -hz), c + new Vector3(-hx, 0f, hz), c + new Vector3(hx, 0f, hz), c + new Vector3(hx, 0f, -hz),
+                    waterTransform.MultiplyPoint(new Vector3(-hx, 0f, -hz)), waterTransform.MultiplyPoint(new Vector3(-hx, 0f, hz)),
+                    waterTransform.MultiplyPoint(new Vector3(hx, 0f, hz)), waterTransform.MultiplyPoint(new Vector3(hx, 0f, -hz)),
                     water.GetFloat("_ReflectionDistortion"), out result.WaterViewport);
             }
             var caustics = package.Caustics != null ? Material.FromEngine(package.Caustics, _causticsPass) : new Material(_causticsPass);
@@ -220,7 +245,7 @@ namespace SailingPlus.ARWater.Tools.Preview
                         BeginCameraPass(cmd, _targets.Reflection, _targets.ReflectionDepth,
                             settings.Fault == PlantedFault.ReflectionAlphaIgnored ? new NVector4(0f, 0f, 0f, 1f) : NVector4.Zero, 0f);
                         if (settings.Effects.VirtualObjects)
-                            foreach (var item in Scene.Virtual.Where(i => Visible(settings, i))) Draw(cmd, item.Material, Mesh(item.Mesh), item.ObjectToWorld, mirror, globals, globalTextures, null);
+                            foreach (var item in Scene.Virtual.Where(i => Visible(settings, i))) Draw(cmd, item.Material, Mesh(item.Mesh), Placed(item), mirror, globals, globalTextures, null);
                         var plane = new Material(_backgroundPlanePass);
                         var quad = Matrix4x4.TRS(backgroundQuad.Pose.position, backgroundQuad.Pose.rotation, new Vector3(backgroundQuad.Size.x, backgroundQuad.Size.y, 1f));
                         Draw(cmd, plane, Mesh(_backgroundPlaneMesh), quad, mirror, globals, globalTextures, null);
@@ -245,9 +270,9 @@ namespace SailingPlus.ARWater.Tools.Preview
                 if (depthLevel != EnvironmentDepthLevel.None) background.SetTexture("_EnvironmentDepth", _targets.EnvironmentDepth);
                 DrawFullScreen(cmd, background, camera, globals, globalTextures);
                 if (settings.Effects.VirtualObjects)
-                    foreach (var item in Scene.Virtual.Where(i => Visible(settings, i)).OrderBy(i => i.Material.Queue)) Draw(cmd, item.Material, Mesh(item.Mesh), item.ObjectToWorld, camera, globals, globalTextures, null);
+                    foreach (var item in Scene.Virtual.Where(i => Visible(settings, i)).OrderBy(i => i.Material.Queue)) Draw(cmd, item.Material, Mesh(item.Mesh), Placed(item), camera, globals, globalTextures, null);
                 if (package.CausticsPlaneDrawn)
-                    Draw(cmd, caustics, Mesh(_causticsMesh), package.CausticsTransform, camera, globals, globalTextures, null,
+                    Draw(cmd, caustics, Mesh(_causticsMesh), causticsTransform, camera, globals, globalTextures, null,
                         settings.Fault == PlantedFault.CausticsOpaque ? BlendMode.Opaque : (BlendMode?)null);
                 cmd.EndRenderPass();
             });
@@ -270,7 +295,7 @@ namespace SailingPlus.ARWater.Tools.Preview
                 Timed(timings, "water (transparent)", cmd =>
                 {
                     BeginCameraPass(cmd, _targets.Color, _targets.Depth, null, null);
-                    var transform = WaterTransform();
+                    var transform = waterTransform;
                     if (settings.Fault == PlantedFault.WaterOversized) transform *= Matrix4x4.Scale(new Vector3(1.25f, 1f, 1.25f));
                     Draw(cmd, water, Mesh(_waterMesh), transform, camera, globals, globalTextures, null);
                     cmd.EndRenderPass();
@@ -285,7 +310,7 @@ namespace SailingPlus.ARWater.Tools.Preview
                 Timed(timings, "caustics layer (capture)", cmd =>
                 {
                     BeginCameraPass(cmd, _targets.CausticsLayer, null, NVector4.Zero, null);
-                    Draw(cmd, caustics, Mesh(_causticsMesh), package.CausticsTransform, camera, globals, globalTextures, null, BlendMode.Opaque);
+                    Draw(cmd, caustics, Mesh(_causticsMesh), causticsTransform, camera, globals, globalTextures, null, BlendMode.Opaque);
                     cmd.EndRenderPass();
                 });
                 var floats = _targets.CausticsLayer.ReadFloats();
@@ -310,8 +335,8 @@ namespace SailingPlus.ARWater.Tools.Preview
                 // _DepthTestBias (ARWaterDepthTestPosition): the same scaling about the camera here.
                 float bias = water.GetFloat("_DepthTestBias");
                 var pulled = Matrix4x4.Translate(camera.Position) * Matrix4x4.Scale(Vector3.one * (1f - bias)) * Matrix4x4.Translate(-camera.Position);
-                if (settings.Effects.Caustics) result.CausticsFragments = Coverage(timings, _causticsMesh, pulled * package.CausticsTransform, camera, globals, globalTextures);
-                if (settings.Effects.Water) result.WaterFragments = Coverage(timings, _waterMesh, pulled * WaterTransform(), camera, globals, globalTextures);
+                if (settings.Effects.Caustics) result.CausticsFragments = Coverage(timings, _causticsMesh, pulled * causticsTransform, camera, globals, globalTextures);
+                if (settings.Effects.Water) result.WaterFragments = Coverage(timings, _waterMesh, pulled * waterTransform, camera, globals, globalTextures);
             }
             return result;
         }
@@ -343,7 +368,12 @@ namespace SailingPlus.ARWater.Tools.Preview
         // WaterSurface's runtime material as the AR camera rendered with it, and the preview's planted faults over it.
         Material WaterMaterial(FrameSettings s, PackageFrame package)
         {
-            if (package.Water == null) throw new InvalidOperationException("the water has no runtime material: " + string.Join("; ", package.Log));
+            if (package.Water == null)
+            {
+                if (s.Effects.Water) throw new InvalidOperationException("the water has no runtime material: " + string.Join("; ", package.Log));
+                // Not drawn (not placed yet): the shader's defaults serve the view's bounds and mip levels.
+                return new Material(_waterPass);
+            }
             var m = Material.FromEngine(package.Water, _waterPass);
             if (s.Fault == PlantedFault.RefractionLeaks) m.DisableKeyword("_REFRACTION_DEPTH");
             if (s.Fault == PlantedFault.HardOutline) m.Set("_OutlineFade", 0f);
@@ -370,9 +400,6 @@ namespace SailingPlus.ARWater.Tools.Preview
             float Frac(float v) => v - Mathf.Floor(v);
             return new Vector4(t - whole, Frac(whole * jump.x), Frac(whole * jump.y), 0f);
         }
-
-        // The preview's water lies flat (WaterUp = +y), so its quad needs no rotation.
-        Matrix4x4 WaterTransform() => Matrix4x4.Translate(Scene.WaterCentre);
 
         // The mirrored camera PlanarReflection rendered with (its view, oblique projection, texture size); the planted
         // fault renders the reflection from the main camera's own view instead.
@@ -424,7 +451,7 @@ namespace SailingPlus.ARWater.Tools.Preview
         int ChooseMipLevels(UnityCamera camera, Material water, Material caustics)
         {
             // Tiling and Caustics Scale are per metre: texels across the water = width * tiles per metre * metres.
-            float tiling = water.GetFloat("_Tiling") * Scene.WaterSize.x;
+            float tiling = water.GetFloat("_Tiling") * _waterWorldSize.x;
             int normalLevel = MipLevel(camera, _normalMap.Width * tiling);
             int flowLevel = MipLevel(camera, _flowMap.Width);
             foreach (var m in new[] { water, caustics })
@@ -434,19 +461,23 @@ namespace SailingPlus.ARWater.Tools.Preview
             }
             // The sun map's lookup is LOD 0 in the shader; the caustic map is mipmapped like the normal map.
             caustics.SetTexture("_SunMap", Texture(_sunMap, 0, _sunSampler));
-            water.SetTexture("_CausticsMap", Texture(_causticMap, MipLevel(camera, _causticMap.Width * water.GetFloat("_CausticsScale") * Scene.WaterSize.x), _causticSampler));
-            caustics.SetTexture("_CausticsMap", Texture(_causticMap, MipLevel(camera, _causticMap.Width * caustics.GetFloat("_CausticsScale") * Scene.WaterSize.x), _causticSampler));
+            water.SetTexture("_CausticsMap", Texture(_causticMap, MipLevel(camera, _causticMap.Width * water.GetFloat("_CausticsScale") * _waterWorldSize.x), _causticSampler));
+            caustics.SetTexture("_CausticsMap", Texture(_causticMap, MipLevel(camera, _causticMap.Width * caustics.GetFloat("_CausticsScale") * _waterWorldSize.x), _causticSampler));
             return normalLevel;
         }
 
+        // The water's centre and size in metres this frame, where the components have it.
+        Vector3 _waterCentre;
+        Vector2 _waterWorldSize;
+
         int MipLevel(UnityCamera camera, float texelsAcrossWater)
         {
-            var centre = camera.WorldToImagePixel(Scene.WaterCentre);
+            var centre = camera.WorldToImagePixel(_waterCentre);
             float step = 0.01f;
-            var right = camera.WorldToImagePixel(Scene.WaterCentre + Vector3.right * step);
-            var forward = camera.WorldToImagePixel(Scene.WaterCentre + Vector3.forward * step);
+            var right = camera.WorldToImagePixel(_waterCentre + Vector3.right * step);
+            var forward = camera.WorldToImagePixel(_waterCentre + Vector3.forward * step);
             if (centre == null || right == null || forward == null) return 0;
-            float du = texelsAcrossWater / Scene.WaterSize.x * step, dv = texelsAcrossWater / Scene.WaterSize.y * step;
+            float du = texelsAcrossWater / _waterWorldSize.x * step, dv = texelsAcrossWater / _waterWorldSize.y * step;
             float pixelsU = (right.Value - centre.Value).magnitude, pixelsV = (forward.Value - centre.Value).magnitude;
             float texelsPerPixel = Mathf.Max(du / Mathf.Max(pixelsU, 1e-4f), dv / Mathf.Max(pixelsV, 1e-4f));
             int level = Mathf.Max(0, Mathf.RoundToInt(Mathf.Log(Mathf.Max(texelsPerPixel, 1f), 2f)));
