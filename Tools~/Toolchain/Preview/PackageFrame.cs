@@ -34,7 +34,7 @@ namespace SailingPlus.ARWater.Tools.Preview
             public bool InvertCulling;
         }
 
-        public bool WaterDrawn;                   // the water's object active and its WaterSurface enabled (before a tap: not)
+        public bool WaterDrawn;                   // WaterSurface.isReady: it draws (before a tap, or without a material: not)
         public Matrix4x4 WaterToWorld;            // the water's transform (where a tap placed it, as a pinch scaled it)
         public Vector2 WaterSize;                 // WaterSurface.size: the water's mesh in its own units
         public Vector2 WaterWorldSize;            // WaterSurface.worldSize: its extent in metres
@@ -114,7 +114,7 @@ namespace SailingPlus.ARWater.Tools.Preview
                 var reflection = waterObject.GetComponent<PlanarReflection>();
                 var caustics = waterObject.GetComponentInChildren<CausticsPlane>(true);
                 var background = waterObject.GetComponentInChildren<BackgroundPlane>(true);
-                frame.WaterDrawn = water.isActiveAndEnabled;
+                frame.WaterDrawn = water.isReady;
                 frame.WaterToWorld = water.transform.localToWorldMatrix;
                 frame.WaterSize = water.size;
                 frame.WaterWorldSize = water.worldSize;

@@ -32,6 +32,7 @@ namespace SailingPlus.ARWater.Tools.Preview
     {
         None,
         TapToPlaceDisabled,     // the sample's TapToPlace component disabled: taps place nothing
+        WaterMaterialMissing,   // the water's material removed before the scene starts: WaterSurface reports it
     }
 
     // preview --play: the sample scene (Samples~/ARWaterDemo) played in one session of the emulated engine. The
@@ -76,6 +77,7 @@ namespace SailingPlus.ARWater.Tools.Preview
             public IReadOnlyList<ScriptedEvent> Events;
             public int FirstFrameWithWater = -1;                          // the first frame the water was drawn
             public Vector2 TapScreen;
+            public float FinalWaterScale;                                 // the water's local scale (x) at the end: the pinch's
             public double SimulatedSeconds;
         }
 
@@ -118,6 +120,12 @@ namespace SailingPlus.ARWater.Tools.Preview
             Transform origin = scene.Camera.transform.root;
             if (origin.position != Vector3.zero || origin.rotation != Quaternion.identity) throw new InvalidOperationException("the sample's XR Origin is expected at the world origin (session space = world space)");
             if (o.Fault == PlayFault.TapToPlaceDisabled) scene.Tap.enabled = false;
+            var surface = scene.Water.GetComponent<WaterSurface>();
+            if (o.Fault == PlayFault.WaterMaterialMissing)
+            {
+                surface.material = null;
+                if (scene.Water.TryGetComponent(out MeshRenderer meshRenderer)) meshRenderer.sharedMaterial = null;
+            }
             Pose(scene.Camera, phone);
 
             // The water goes where the floor under the preview's water is (the room's stills have it there).
@@ -126,7 +134,6 @@ namespace SailingPlus.ARWater.Tools.Preview
             var events = DefaultScript(frames, tap, o.Width);
             result.Events = events;
             var feed = scene.Camera.GetComponent<ARCameraFeed>();
-            var surface = scene.Water.GetComponent<WaterSurface>();
             int logged = 0, next = 0;
 
             for (int frame = 1; frame <= frames; frame++)
@@ -145,7 +152,7 @@ namespace SailingPlus.ARWater.Tools.Preview
                     result.Log.Add(Line(entry.Frame, entry.Type.ToString(), entry.Message));
                     if (entry.Type != LogType.Log) result.Problems.Add($"frame {entry.Frame}: {entry.Type}: {entry.Message}");
                 }
-                if (result.FirstFrameWithWater < 0 && surface.isActiveAndEnabled) result.FirstFrameWithWater = frame;
+                if (result.FirstFrameWithWater < 0 && surface.isReady) result.FirstFrameWithWater = frame;
                 if ((frame - 1) % o.FrameEvery != 0) continue;
 
                 PackageFrame package = session.Capture(scene.Water, scene.Camera);
@@ -160,6 +167,7 @@ namespace SailingPlus.ARWater.Tools.Preview
                 progress?.Invoke($"frame {frame}/{frames}, t = {Time.timeAsDouble.ToString("0.00", CultureInfo.InvariantCulture)} s, {settings.Effects}, {r.TotalMilliseconds:0} ms");
             }
             result.SimulatedSeconds = Time.timeAsDouble;
+            result.FinalWaterScale = scene.Water.transform.localScale.x;
             return result;
         }
 
@@ -176,7 +184,8 @@ namespace SailingPlus.ARWater.Tools.Preview
 
             int pinchFrame = tapFrame + 8;
             const int moves = 10;
-            float start = 0.12f * screenWidth, end = 0.156f * screenWidth;
+            // Fingers at least 60 px apart: PinchToResize ignores pinches that start closer than 40.
+            float start = Mathf.Max(0.12f * screenWidth, 30f), end = 1.3f * start;
             Vector2 Finger(int side, float half) => tap + new Vector2(side * half, 0f);
             events.Add(new ScriptedEvent { Frame = pinchFrame, Kind = "pinch", Screen = tap, Description = $"fingers 1 and 2 down {2f * start:0} px apart",
                 Apply = s => { SimulatedTouchscreen.BeginTouch(1, Finger(-1, start)); SimulatedTouchscreen.BeginTouch(2, Finger(1, start)); } });

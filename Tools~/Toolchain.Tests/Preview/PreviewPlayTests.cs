@@ -1,0 +1,144 @@
+using System;
+using System.Collections.Generic;
+using System.Globalization;
+using System.IO;
+using System.Linq;
+using NUnit.Framework;
+using SailingPlus.ARWater.Tools.Images;
+using SailingPlus.ARWater.Tools.Preview;
+using UnityEngine;
+using UnityEngine.Emulation;
+
+namespace SailingPlus.ARWater.Tools.Tests.Preview
+{
+    // preview --play: the sample scene played in one emulated session and drawn on lavapipe. A short run at a small
+    // size through the command itself writes the frames and the log; the water shows where the tap put it only after
+    // the tap; nothing but info messages is logged. Each check returns what is wrong, so planted mistakes show it
+    // catches them.
+    [NonParallelizable]
+    public class PreviewPlayTests
+    {
+        const int Width = 90, Height = 200;
+        const double Seconds = 2.0;
+
+        [TearDown]
+        public void TearDown()
+        {
+            Engine.Reset();
+            Engine.isPlaying = false;
+        }
+
+        static SamplePlay.Options Short(PlayFault fault = PlayFault.None)
+            => new SamplePlay.Options { Width = Width, Height = Height, Seconds = Seconds, Fault = fault };
+
+        // What is wrong with a run's frames: none, too few, or the water not appearing at the tapped point after the
+        // tap (the window round the tap point barely changes between two frames before it, and must change far more
+        // between the last frame before it and the last frame).
+        static List<string> FrameProblems(IReadOnlyList<Image> frames, IReadOnlyList<int> frameNumbers, Vector2 tapScreen, int tapFrame)
+        {
+            var problems = new List<string>();
+            int expected = (int)Math.Ceiling(Seconds / SamplePlay.Step / 3.0);
+            if (frames.Count != expected) problems.Add($"{frames.Count} frames, expected {expected}");
+            if (frames.Count < 3) return problems;
+            if (frames.Any(f => f.Width != Width || f.Height != Height)) problems.Add("a frame of the wrong size");
+            int before = -1;
+            for (int i = 0; i < frameNumbers.Count; i++)
+                if (frameNumbers[i] < tapFrame) before = i;
+            if (before < 1) return problems.Append("no two frames before the tap").ToList();
+            var at = new Vector2Int((int)tapScreen.x, Height - 1 - (int)tapScreen.y);
+            float noise = WindowDifference(frames[before - 1], frames[before], at);
+            float placed = WindowDifference(frames[before], frames[frames.Count - 1], at);
+            if (!(placed > 0.06f && placed > 4f * noise))
+                problems.Add($"the tapped point changes by {placed:0.000} once the water is placed (frames before the tap differ by {noise:0.000} there)");
+            return problems;
+        }
+
+        // Mean absolute channel difference over a 15 x 15 window round a pixel (row 0 at the top).
+        static float WindowDifference(Image a, Image b, Vector2Int centre)
+        {
+            double sum = 0;
+            int n = 0;
+            for (int y = Math.Max(0, centre.y - 7); y <= Math.Min(a.Height - 1, centre.y + 7); y++)
+                for (int x = Math.Max(0, centre.x - 7); x <= Math.Min(a.Width - 1, centre.x + 7); x++)
+                {
+                    var p = a.GetPixel(x, y);
+                    var q = b.GetPixel(x, y);
+                    sum += Math.Abs(p.r - q.r) + Math.Abs(p.g - q.g) + Math.Abs(p.b - q.b);
+                    n += 3;
+                }
+            return (float)(sum / n);
+        }
+
+        static int TapEndFrame(IReadOnlyList<ScriptedEvent> events) => events.Where(e => e.Kind == "tap").Max(e => e.Frame);
+
+        [Test]
+        public void TheCommandPlaysTheSampleIntoFramesAndALogWithTheWaterPlacedByTheTap()
+        {
+            string dir = Path.Combine(Path.GetTempPath(), "arwater-play-" + Guid.NewGuid().ToString("N"));
+            try
+            {
+                var output = new StringWriter();
+                TextWriter saved = Console.Out;
+                Console.SetOut(output);
+                int rc;
+                try
+                {
+                    rc = PreviewCommand.Run(new[] { "--play", "2", "--size", $"{Width}x{Height}", "--out", dir });
+                }
+                finally
+                {
+                    Console.SetOut(saved);
+                }
+                Assert.That(rc, Is.EqualTo(0), output.ToString());
+                ApngAnimation animation = Apng.Read(Path.Combine(dir, "play.png"));
+                string[] log = File.ReadAllLines(Path.Combine(dir, "play.log"));
+
+                // The same script the command ran: where and when it tapped.
+                var events = SamplePlay.DefaultScript((int)Math.Round(Seconds / SamplePlay.Step), Vector2.zero, Width);
+                int tapEnd = TapEndFrame(events);
+                string tapLine = log.FirstOrDefault(l => l.Contains("event: tap: finger 0 down at ("));
+                Assert.That(tapLine, Is.Not.Null, string.Join("\n", log));
+                string[] xy = tapLine.Substring(tapLine.IndexOf("at (", StringComparison.Ordinal) + 4).TrimEnd(')').Split(", ");
+                var tap = new Vector2(float.Parse(xy[0], CultureInfo.InvariantCulture), float.Parse(xy[1], CultureInfo.InvariantCulture));
+                var numbers = Enumerable.Range(0, animation.Frames.Count).Select(i => 1 + 3 * i).ToList();
+                Assert.That(FrameProblems(animation.Frames, numbers, tap, tapEnd), Is.Empty);
+                Assert.That(animation.DelaysSeconds.All(d => Math.Abs(d - 0.1) < 1e-9), Is.True, "10 fps");
+
+                Assert.That(log.Where(l => l.Contains(") Error:") || l.Contains(") Warning:") || l.Contains(") Exception:") || l.Contains(") Assert:")), Is.Empty);
+                Assert.That(log.Count(l => l.Contains("event: panel: ")), Is.EqualTo(11), "each effect off and on, the reflection's three modes, two quality tiers");
+                Assert.That(log, Does.Contain("water first drawn at frame " + tapEnd), "the tap placed the water on the frame it ended");
+            }
+            finally
+            {
+                if (Directory.Exists(dir)) Directory.Delete(dir, true);
+            }
+        }
+
+        [Test]
+        public void ThePinchResizesTheWaterAndThePanelSwitchesWhatRuns()
+        {
+            SamplePlay.Result r = SamplePlay.Run(PreviewTestRenderer.Shared, Short());
+            Assert.That(r.Problems, Is.Empty);
+            Assert.That(r.FinalWaterScale, Is.EqualTo(1.3f).Within(0.03f), "the pinch spread the fingers 1.3 times as far");
+            Assert.That(r.SimulatedSeconds, Is.EqualTo(Seconds).Within(1e-6));
+        }
+
+        // Planted: TapToPlace disabled. The run logs nothing wrong, but the frames show no water where the tap was.
+        [Test]
+        public void TheFrameCheckCatchesATapThatPlacesNothing()
+        {
+            SamplePlay.Result r = SamplePlay.Run(PreviewTestRenderer.Shared, Short(PlayFault.TapToPlaceDisabled));
+            Assert.That(r.FirstFrameWithWater, Is.EqualTo(-1));
+            var problems = FrameProblems(r.Frames, r.FrameNumbers, r.TapScreen, TapEndFrame(r.Events));
+            Assert.That(problems.Any(p => p.Contains("once the water is placed")), Is.True, string.Join("; ", problems));
+        }
+
+        // Planted: the water's material removed. WaterSurface says so in the log, and the command would exit 1.
+        [Test]
+        public void AReportedProblemIsCaughtInTheLog()
+        {
+            SamplePlay.Result r = SamplePlay.Run(PreviewTestRenderer.Shared, Short(PlayFault.WaterMaterialMissing));
+            Assert.That(r.Problems, Is.Not.Empty, string.Join("\n", r.Log));
+        }
+    }
+}
