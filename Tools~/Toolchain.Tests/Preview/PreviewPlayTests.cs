@@ -5,6 +5,7 @@ using System.IO;
 using System.Linq;
 using NUnit.Framework;
 using SailingPlus.ARWater.Tools.Images;
+using SailingPlus.ARWater;
 using SailingPlus.ARWater.Tools.Preview;
 using UnityEngine;
 using UnityEngine.Emulation;
@@ -121,6 +122,25 @@ namespace SailingPlus.ARWater.Tools.Tests.Preview
             Assert.That(r.Problems, Is.Empty);
             Assert.That(r.FinalWaterScale, Is.EqualTo(1.3f).Within(0.03f), "the pinch spread the fingers 1.3 times as far");
             Assert.That(r.SimulatedSeconds, Is.EqualTo(Seconds).Within(1e-6));
+            // The sample's AR components ran on the simulated AR data: ARLightEstimation pointed the scene's light as
+            // the estimate (the room's window light) and the frames were lit with it; ARWaterDepth found no depth.
+            Vector3 towards = PreviewTestRenderer.Shared.Scene.Light.DirectionToLight;
+            Assert.That(r.LastFrame.MainLightDirection, Is.Not.Null);
+            Assert.That(Vector3.Angle(r.LastFrame.MainLightDirection.Value, towards), Is.LessThan(0.5f));
+            Assert.That(r.LastFrame.DepthLevel, Is.EqualTo(EnvironmentDepthLevel.None));
+            Assert.That(r.LastFrame.Reflection, Is.EqualTo(ReflectionDecision.Render), "the panel pass ends with every effect back on");
+        }
+
+        // On a phone with depth ARWaterDepth gives the AR camera the depth tier, and the frames are drawn with it.
+        [Test]
+        public void OnAPhoneWithDepthARWaterDepthDecidesTheTier()
+        {
+            var o = Short();
+            o.Depth = true;
+            SamplePlay.Result r = SamplePlay.Run(PreviewTestRenderer.Shared, o);
+            Assert.That(r.Problems, Is.Empty);
+            Assert.That(r.LastFrame.DepthLevel, Is.EqualTo(EnvironmentDepthLevel.DepthTexture));
+            Assert.That(r.LastFrame.Water.IsKeywordEnabled("_DEPTH"), Is.True, "the water's depth variant");
         }
 
         // Planted: TapToPlace disabled. The run logs nothing wrong, but the frames show no water where the tap was.

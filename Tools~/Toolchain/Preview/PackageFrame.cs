@@ -51,6 +51,11 @@ namespace SailingPlus.ARWater.Tools.Preview
         public Pose BackgroundPose;              // the background plane as BackgroundPlane placed it for that camera
         public Vector2 BackgroundSize;
         public CameraFeedReaders FeedReaders;    // what reported reading the camera feed while the cameras rendered
+        // URP's main light as the scene has it (preview --play: the Directional Light ARLightEstimation drives): the
+        // direction towards it and its linear colour times intensity. Null where the scene has no directional light
+        // (the stills: the preview lights the water with the room's light).
+        public Vector3? MainLightDirection;
+        public Vector3 MainLightColor;
         public readonly List<string> Log = new List<string>();
 
         // The cameras the emulated pipeline renders in a frame, recorded instead of drawn (the preview draws them).
@@ -148,7 +153,29 @@ namespace SailingPlus.ARWater.Tools.Preview
                     frame.BackgroundSize = new Vector2(t.lossyScale.x, t.lossyScale.y);
                 }
                 frame.FeedReaders = CameraFeedDemand.lastFrame == _rendered ? CameraFeedDemand.lastReaders : CameraFeedReaders.None;
+                Light sun = MainLight();
+                if (sun != null)
+                {
+                    // Light.color is gamma-space; with lightsUseLinearIntensity (URP sets it) the shader's colour is
+                    // color.linear * intensity (VisibleLight.finalColor, "light color multiplied by intensity").
+                    if (sun.useColorTemperature) throw new NotSupportedException($"the preview does not model the colour temperature of '{sun.name}'");
+                    Color c = sun.color.linear * sun.intensity;
+                    frame.MainLightDirection = -sun.transform.forward;
+                    frame.MainLightColor = new Vector3(c.r, c.g, c.b);
+                }
                 return frame;
+            }
+
+            // URP's main light: RenderSettings.sun where it is an enabled directional light, else the brightest
+            // enabled directional light (UniversalRenderPipeline.GetMainLightIndex).
+            static Light MainLight()
+            {
+                Light sun = RenderSettings.sun;
+                if (sun != null && sun.isActiveAndEnabled && sun.type == LightType.Directional) return sun;
+                Light brightest = null;
+                foreach (Light l in Object.FindObjectsByType<Light>(FindObjectsSortMode.None))
+                    if (l.isActiveAndEnabled && l.type == LightType.Directional && (brightest == null || l.intensity > brightest.intensity)) brightest = l;
+                return brightest;
             }
 
             public void Dispose()

@@ -165,7 +165,7 @@ namespace SailingPlus.ARWater.Tools.Preview
             var causticsTransform = package.CausticsTransform * Matrix4x4.Scale(new Vector3(package.CausticsSize.x / Scene.WaterSize.x, 1f, package.CausticsSize.y / Scene.WaterSize.y));
             Matrix4x4 Placed(Renderable item) => virtualToWorld is Matrix4x4 m ? m * item.ObjectToWorld : item.ObjectToWorld;
             var backgroundQuad = new BackgroundQuad(package.BackgroundPose, package.BackgroundSize);
-            var globals = Globals();
+            var globals = Globals(package);
             var globalTextures = new Dictionary<string, GpuTexture>(StringComparer.Ordinal);
 
             // 0. The simulated phone camera (not Unity): the room, supersampled, through the "sensor".
@@ -427,16 +427,17 @@ namespace SailingPlus.ARWater.Tools.Preview
         // The background plane as BackgroundPlane placed and sized it for the reflection camera.
         readonly record struct BackgroundQuad(Pose Pose, Vector2 Size);
 
-        Dictionary<string, float[]> Globals()
+        Dictionary<string, float[]> Globals(PackageFrame package)
         {
             var light = Scene.Light;
             return new Dictionary<string, float[]>(StringComparer.Ordinal)
             {
-                // URP's main light (the water's glint, the caustics' tint) is the room's window light, as a scene's
+                // URP's main light (the water's glint, the caustics' tint): the scene's directional light where it has
+                // one (preview --play: as ARLightEstimation set it), else the room's window light, as a scene's
                 // Directional Light would be once ARLightEstimation drives it: direction towards it, linear colour
                 // times intensity, the same values the simulated room and the boats are lit with.
-                ["_MainLightPosition"] = V(light.DirectionToLight, 0f),
-                ["_MainLightColor"] = V(light.Color, 1f),
+                ["_MainLightPosition"] = V(package.MainLightDirection ?? light.DirectionToLight, 0f),
+                ["_MainLightColor"] = V(package.MainLightDirection != null ? package.MainLightColor : light.Color, 1f),
                 ["_PreviewLightDirection"] = V(light.DirectionToLight, 0f),
                 ["_PreviewLightColor"] = V(light.Color, 1f),
                 ["_PreviewAmbientSky"] = V(light.AmbientSky, 1f),

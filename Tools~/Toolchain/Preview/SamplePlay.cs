@@ -77,6 +77,7 @@ namespace SailingPlus.ARWater.Tools.Preview
             public IReadOnlyList<ScriptedEvent> Events;
             public int FirstFrameWithWater = -1;                          // the first frame the water was drawn
             public Vector2 TapScreen;
+            public PackageFrame LastFrame;                                // what the components set for the last kept frame
             public float FinalWaterScale;                                 // the water's local scale (x) at the end: the pinch's
             public double SimulatedSeconds;
         }
@@ -94,6 +95,11 @@ namespace SailingPlus.ARWater.Tools.Preview
             // The preview room's floor (PreviewScene: 8 x 8 m of planks centred 1 m ahead), in session space: the XR
             // Origin sits at the world origin.
             ARSimulation.AddHorizontalSurface("Floor", new Vector3(0f, 0f, 1f), new Vector2(8f, 8f));
+            // The light estimate the device measures (ARSimulation's indoor estimate) points the way the room's window
+            // light shines; ARLightEstimation turns it into the scene's Directional Light, the water's main light.
+            ARLightEstimationData estimate = ARSimulation.lightEstimate;
+            estimate.mainLightDirection = -renderer.Scene.Light.DirectionToLight;
+            ARSimulation.lightEstimate = estimate;
             UnityCamera phone = PreviewRenderer.PhoneCamera(o.Pose, o.Width, o.Height);
             // The device's projection (ARCameraBackground sets the camera's from each AR frame).
             ARSimulation.projectionMatrix = phone.Projection;
@@ -162,9 +168,10 @@ namespace SailingPlus.ARWater.Tools.Preview
                 Matrix4x4 carried = package.WaterToWorld * Matrix4x4.Scale(new Vector3(package.WaterSize.x / renderer.Scene.WaterSize.x, 1f,
                     package.WaterSize.y / renderer.Scene.WaterSize.y)) * Matrix4x4.Translate(-renderer.Scene.WaterCentre);
                 FrameResult r = renderer.Render(settings, camera, package, carried);
+                result.LastFrame = package;
                 result.Frames.Add(r.Frame);
                 result.FrameNumbers.Add(frame);
-                progress?.Invoke($"frame {frame}/{frames}, t = {Time.timeAsDouble.ToString("0.00", CultureInfo.InvariantCulture)} s, {settings.Effects}, {r.TotalMilliseconds:0} ms");
+                progress?.Invoke($"frame {frame}/{frames}, t = {Time.timeAsDouble.ToString("0.00", CultureInfo.InvariantCulture)} s, {settings.Effects}, {Describe(package)}, {r.TotalMilliseconds:0} ms");
             }
             result.SimulatedSeconds = Time.timeAsDouble;
             result.FinalWaterScale = scene.Water.transform.localScale.x;
@@ -249,6 +256,10 @@ namespace SailingPlus.ARWater.Tools.Preview
             Vector2 image = camera.WorldToImagePixel(world) ?? throw new InvalidOperationException("the water's place is behind the camera");
             return new Vector2(image.x, camera.PixelHeight - image.y);
         }
+
+        static string Describe(PackageFrame p) => p.MainLightDirection is Vector3 d
+            ? $"main light towards ({d.x:0.00}, {d.y:0.00}, {d.z:0.00}), colour ({p.MainLightColor.x:0.00}, {p.MainLightColor.y:0.00}, {p.MainLightColor.z:0.00})"
+            : "no main light";
 
         static string Line(int frame, string what, string text)
             => $"frame {frame,4} (t = {(frame * (double)Step).ToString("0.000", CultureInfo.InvariantCulture)} s) {what}: {text}";
