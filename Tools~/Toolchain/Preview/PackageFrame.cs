@@ -56,7 +56,7 @@ namespace SailingPlus.ARWater.Tools.Preview
         // (the stills: the preview lights the water with the room's light).
         public Vector3? MainLightDirection;
         public Vector3 MainLightColor;
-        public readonly List<string> Log = new List<string>();
+        public readonly List<string> Log = new List<string>();   // what the session logged up to this frame
 
         // The cameras the emulated pipeline renders in a frame, recorded instead of drawn (the preview draws them).
         sealed class Recorder : RenderLoop.ICameraRenderer
@@ -79,8 +79,8 @@ namespace SailingPlus.ARWater.Tools.Preview
             }
         }
 
-        // One emulated engine session in Play Mode: every message logged, and the cameras each frame rendered. Disposing
-        // it restores the renderer and resets the engine.
+        // One emulated engine session in Play Mode (the engine reset first): every message logged, and the cameras each
+        // frame rendered. Disposing it stops listening and puts back the camera renderer it replaced.
         public sealed class Session : IDisposable
         {
             readonly Recorder _recorder = new Recorder();

@@ -24,7 +24,7 @@ namespace SailingPlus.ARWater.Tools.Preview
         public string Kind;                     // "tap", "pinch", "panel"
         public string Description;
         public Vector2 Screen;                  // where on the screen (pixels, origin bottom left), for touches
-        public Action<SamplePlay.Scene> Apply;
+        public Action<SamplePlay.LiveScene> Apply;
     }
 
     // Deliberate mistakes the --play test plants to show that it catches them. None in normal use.
@@ -59,7 +59,7 @@ namespace SailingPlus.ARWater.Tools.Preview
         }
 
         // The live scene the events act on.
-        public sealed class Scene
+        public sealed class LiveScene
         {
             public GameObject Water;
             public Camera Camera;
@@ -114,7 +114,7 @@ namespace SailingPlus.ARWater.Tools.Preview
             var pipeline = loader.LoadAsset<UniversalRenderPipelineAsset>(PipelinePath);
             GraphicsSettings.defaultRenderPipeline = pipeline;
             AssetLoader.LoadedScene loaded = loader.LoadScene(ScenePath);
-            var scene = new Scene
+            var scene = new LiveScene
             {
                 Water = loaded.Find("AR Water") ?? throw new InvalidOperationException($"{ScenePath} has no root object 'AR Water'"),
                 Camera = Camera.main ?? throw new InvalidOperationException($"{ScenePath} has no camera tagged MainCamera"),
@@ -135,7 +135,7 @@ namespace SailingPlus.ARWater.Tools.Preview
             Pose(scene.Camera, phone);
 
             // The water goes where the floor under the preview's water is (the room's stills have it there).
-            Vector2 tap = ScreenPoint(phone, Vector3.zero);
+            Vector2 tap = ScreenPoint(phone, renderer.Scene.WaterCentre);
             result.TapScreen = tap;
             var events = DefaultScript(frames, tap, o.Width);
             result.Events = events;
