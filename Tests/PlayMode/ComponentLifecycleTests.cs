@@ -64,6 +64,24 @@ namespace SailingPlus.ARWater.Tests
             return go;
         }
 
+        // The water caches each camera's URP data; a disabled water forgets it, so a camera's settings changed meanwhile
+        // count once it is enabled again. Planted: without the cache's Clear in OnDisable the water keeps refracting the
+        // opaque texture the camera no longer has.
+        [UnityTest]
+        public IEnumerator ACameraChangedWhileTheWaterIsDisabledIsSeenAgain()
+        {
+            _scene = WaterScene.Create(_water, new Vector3(0f, 1.5f, -2f));
+            yield return new WaitForEndOfFrame();
+            Assert.That(_scene.water.refractionSource, Is.EqualTo(RefractionSource.OpaqueTexture), "no camera data: the pipeline's opaque texture");
+            _scene.water.enabled = false;
+            var data = _scene.camera.gameObject.AddComponent<UnityEngine.Rendering.Universal.UniversalAdditionalCameraData>();
+            data.requiresColorOption = UnityEngine.Rendering.Universal.CameraOverrideOption.Off;
+            yield return null;
+            _scene.water.enabled = true;
+            yield return new WaitForEndOfFrame();
+            Assert.That(_scene.water.refractionSource, Is.Not.EqualTo(RefractionSource.OpaqueTexture), "the camera turned its opaque texture off");
+        }
+
         [UnityTest]
         public IEnumerator WaterSurfaceCyclesLeaveNothing()
         {
