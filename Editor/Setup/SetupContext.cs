@@ -30,13 +30,17 @@ namespace SailingPlus.ARWater.Editor
         const string k_DefaultRendererIndex = "m_DefaultRendererIndex";
 
         public static SetupContext Gather(WaterSurface water)
+            => Gather(water, GraphicsSettings.currentRenderPipeline as UniversalRenderPipelineAsset);
+
+        // As the water would run under `pipeline` (a Quality level's URP asset; null: not URP).
+        public static SetupContext Gather(WaterSurface water, UniversalRenderPipelineAsset pipeline)
         {
             var c = new SetupContext { water = water };
             c.reflection = water.GetComponent<PlanarReflection>();
             c.backgroundPlane = water.GetComponentInChildren<BackgroundPlane>(true);
             if (c.backgroundPlane == null) c.backgroundPlane = Object.FindAnyObjectByType<BackgroundPlane>();
             c.mainCamera = FindMainCamera();
-            c.pipeline = GraphicsSettings.currentRenderPipeline as UniversalRenderPipelineAsset;
+            c.pipeline = pipeline;
 
             WaterEffects effects = WaterEffects.Resolve(water.quality, water.toggles,
                 c.reflection != null && c.reflection.enabled ? WaterProblems.None : WaterProblems.MissingPlanarReflection);
@@ -150,6 +154,13 @@ namespace SailingPlus.ARWater.Editor
             return Camera.main;
         }
 
+        // The render pipeline asset Quality level i renders with: its own, else the default one.
+        public static RenderPipelineAsset LevelPipeline(int level)
+        {
+            RenderPipelineAsset own = QualitySettings.GetRenderPipelineAssetAt(level);
+            return own != null ? own : GraphicsSettings.defaultRenderPipeline;
+        }
+
         // The Quality level whose URP asset (its own, else the default one) has the fewest renderers.
         static void FewestRenderers(out int count, out string level)
         {
@@ -158,8 +169,7 @@ namespace SailingPlus.ARWater.Editor
             string[] names = QualitySettings.names;
             for (int i = 0; i < names.Length; i++)
             {
-                RenderPipelineAsset own = QualitySettings.GetRenderPipelineAssetAt(i);
-                var asset = (own != null ? own : GraphicsSettings.defaultRenderPipeline) as UniversalRenderPipelineAsset;
+                var asset = LevelPipeline(i) as UniversalRenderPipelineAsset;
                 if (asset == null || asset.rendererDataList.Length >= count) continue;
                 count = asset.rendererDataList.Length;
                 level = names[i];

@@ -47,6 +47,7 @@ namespace SailingPlus.ARWater.Tools.Compile
             new UnityAssembly("Unity.RenderPipelines.Core.Runtime", "df380645f10b7bc4b97d4f5eb6303d95", "com.unity.render-pipelines.core", true, false),
             new UnityAssembly("Unity.RenderPipelines.Universal.Runtime", "15fc0a57446b3144c949da3e2b9737a9", "com.unity.render-pipelines.universal", true, false),
             new UnityAssembly("Unity.XR.CoreUtils", "dc960734dc080426fa6612f1c5fe95f3", "com.unity.xr.core-utils", true, false),
+            new UnityAssembly("Unity.XR.CoreUtils.Editor", "4ddd23ea56a3a40f0aa0036d1624a53e", "com.unity.xr.core-utils", true, true),
             new UnityAssembly("Unity.XR.ARSubsystems", "92703082f92b41ba80f0d6912de66115", "com.unity.xr.arfoundation", true, false),
             new UnityAssembly("Unity.XR.ARFoundation", "a9420e37d7990b54abdef6688edbe313", "com.unity.xr.arfoundation", true, false),
             new UnityAssembly("Unity.InputSystem", "75469ad4d38634e559750d17036d5f7c", "com.unity.inputsystem", true, false),

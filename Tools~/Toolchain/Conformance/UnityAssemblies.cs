@@ -14,7 +14,7 @@ namespace SailingPlus.ARWater.Tools.Conformance
         public static readonly IReadOnlyList<string> StandIn = new[]
         {
             "UnityEngine", "UnityEditor", "Unity.RenderPipelines.Core.Runtime", "Unity.RenderPipelines.Universal.Runtime",
-            "Unity.XR.CoreUtils", "Unity.XR.ARSubsystems", "Unity.XR.ARFoundation", "Unity.InputSystem",
+            "Unity.XR.CoreUtils", "Unity.XR.CoreUtils.Editor", "Unity.XR.ARSubsystems", "Unity.XR.ARFoundation", "Unity.InputSystem",
             "UnityEngine.TestRunner", "UnityEditor.TestRunner",
         };
 

@@ -8,6 +8,11 @@ namespace UnityEditor
 {
     public sealed class EditorApplication
     {
+        static readonly System.Diagnostics.Stopwatch s_SinceStartup = System.Diagnostics.Stopwatch.StartNew();
+
+        // Seconds since the Editor started: here, since the emulation was loaded.
+        public static double timeSinceStartup => s_SinceStartup.Elapsed.TotalSeconds;
+
         // Finds the static [MenuItem(path)] method in the loaded assemblies and calls it (with a MenuCommand whose
         // context is null, as the main menu passes, where it takes one). A [MenuItem(path, true)] validate function
         // that returns false disables the item: it is not run and the call returns false, as for a path no
