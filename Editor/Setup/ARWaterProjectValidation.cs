@@ -83,6 +83,8 @@ namespace SailingPlus.ARWater.Editor
 
         static bool TryFind(SetupCheck check, out Finding finding)
         {
+            // The window asks the rules in their order: the first one of a pass gathers afresh.
+            if (check == s_FirstCheck) Invalidate();
             foreach (Finding f in Findings())
                 if (f.issue.check == check)
                 {
@@ -93,11 +95,16 @@ namespace SailingPlus.ARWater.Editor
             return false;
         }
 
-        // The window asks every rule in turn, several times a second: gathered at most every quarter second.
+        static readonly SetupCheck s_FirstCheck = ((SetupCheck[])Enum.GetValues(typeof(SetupCheck)))[0];
+
+        // Gathered once for the window's pass over every rule, and again after a quarter second, a fix, or a water
+        // that was destroyed (another scene opened) for a rule asked alone.
         static List<Finding> Findings()
         {
             double now = EditorApplication.timeSinceStartup;
-            if (now >= s_FindingsTime && now - s_FindingsTime < 0.25) return s_Findings;
+            bool alive = true;
+            foreach (Finding f in s_Findings) alive &= f.context.water != null;
+            if (alive && now >= s_FindingsTime && now - s_FindingsTime < 0.25) return s_Findings;
             Evaluate(s_Findings);
             s_FindingsTime = now;
             return s_Findings;

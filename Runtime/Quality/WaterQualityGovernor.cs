@@ -20,6 +20,9 @@ namespace SailingPlus.ARWater
 
         public GovernorAction lastAction => _lastAction;
 
+        // Raised when the governor steps the water's tier (after it set WaterSurface.quality).
+        public event System.Action<WaterQualityGovernor> tierChanged;
+
         // Median frame cost (ms) of the current window; NaN until the window is full.
         public float median => _governor != null ? _governor.median : float.NaN;
 
@@ -95,6 +98,7 @@ namespace SailingPlus.ARWater
             WaterQuality after = _governor.state.tier;
             if (_lastAction == GovernorAction.Hold || after == before) return;
             _water.quality = after;
+            tierChanged?.Invoke(this);
             Debug.Log("[Sailing+ AR Water] " + name + ": quality " + before + " -> " + after + " (median frame " +
                       _governor.decidedMedian.ToString("F1", CultureInfo.InvariantCulture) + " ms over " + _governor.settings.windowFrames +
                       " frames, budget " + _governor.settings.budgetMs.ToString("F1", CultureInfo.InvariantCulture) + " ms" +

@@ -18,7 +18,7 @@ namespace SailingPlus.ARWater
     }
 
     // What actually runs: the toggles, capped by the quality tier and by what is missing.
-    public struct WaterEffects
+    public struct WaterEffects : System.IEquatable<WaterEffects>
     {
         public bool distortion;
         public bool refraction;
@@ -28,6 +28,14 @@ namespace SailingPlus.ARWater
         public float maximumReflectionScale;
 
         public bool needsReflectionCamera => reflection == ReflectionMode.Planar;
+
+        public bool Equals(WaterEffects other)
+            => distortion == other.distortion && refraction == other.refraction && reflection == other.reflection
+               && caustics == other.caustics && maximumReflectionScale.Equals(other.maximumReflectionScale);
+
+        public override bool Equals(object obj) => obj is WaterEffects other && Equals(other);
+
+        public override int GetHashCode() => System.HashCode.Combine(distortion, refraction, reflection, caustics, maximumReflectionScale);
 
         public const float MediumReflectionScale = 0.5f;
 

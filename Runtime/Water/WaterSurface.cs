@@ -64,6 +64,15 @@ namespace SailingPlus.ARWater
         // Raised every frame after the flow phase was pushed (CausticsPlane copies the flow block then).
         public event Action<WaterSurface> flowUpdated;
 
+        // Raised when `problems` changes (first in the first LateUpdate, once every component has registered).
+        public event Action<WaterSurface> problemsChanged;
+
+        // Raised when `effects` changes: a toggle, the quality tier (a user's or WaterQualityGovernor's) or a problem.
+        public event Action<WaterSurface> effectsChanged;
+
+        // Raised when `environmentDepth` changes, before the Game camera that brought the change renders.
+        public event Action<WaterSurface> environmentDepthChanged;
+
         #endregion
 
         #region Private state
@@ -182,12 +191,17 @@ namespace SailingPlus.ARWater
             WaterProblems problems = WaterValidation.Validate(_template != null, _hasFlowMap, _hasNormalMap, _size,
                 t.position, t.up, GraphicsSettings.currentRenderPipeline is UniversalRenderPipelineAsset,
                 _quality, _reflection, _planarReflections > 0);
-            if (problems != _problems) _dirty = true;
+            bool problemsChange = problems != _problems;
+            if (problemsChange) _dirty = true;
             _problems = problems;
+            if (problemsChange) problemsChanged?.Invoke(this);
 
             if (!_dirty) return;
             _dirty = false;
-            _effects = WaterEffects.Resolve(_quality, toggles, problems);
+            WaterEffects effects = WaterEffects.Resolve(_quality, toggles, problems);
+            bool effectsChange = !effects.Equals(_effects);
+            _effects = effects;
+            if (effectsChange) effectsChanged?.Invoke(this);
             _keywordsApplied = false;
             if (WaterValidation.IsValidSize(_size)) UpdateMesh();
         }
@@ -279,7 +293,9 @@ namespace SailingPlus.ARWater
 
             if (type != CameraType.Game) return;
             _gameCameraSource = source;
+            bool depthChange = depth != _gameCameraDepth;
             _gameCameraDepth = depth;
+            if (depthChange) environmentDepthChanged?.Invoke(this);
             if (_effects.refraction && _sourceReport.Changed((int)source))
                 _sourceReport.Report((int)source, RefractionRules.Describe(source), this, warning: source == RefractionSource.None);
         }

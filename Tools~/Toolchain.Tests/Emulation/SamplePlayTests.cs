@@ -66,6 +66,27 @@ namespace SailingPlus.ARWater.Tools.Tests.Emulation
             Assert.That(_logs.Where(l => l.type == LogType.Error || l.type == LogType.Exception), Is.Empty);
         }
 
+        // A phone that takes 50 ms a frame: the sample's governor steps the water down a tier after its window and
+        // says so once, through tierChanged and one log line.
+        [Test]
+        public void OnASlowPhoneTheGovernorStepsTheTierDownOnceAndSaysSo()
+        {
+            ARSimulation.supported = true;
+            AssetLoader loader = EmulatedPackage.NewLoader();
+            GraphicsSettings.defaultRenderPipeline = loader.LoadAsset<UniversalRenderPipelineAsset>(Pipeline);
+            AssetLoader.LoadedScene scene = loader.LoadScene(Scene);
+            GameObject water = scene.Find("AR Water");
+            water.SetActive(true);
+            var governor = Object.FindAnyObjectByType<WaterQualityGovernor>();
+            Assert.That(governor, Is.Not.Null, "the sample has a governor");
+            var changes = new List<WaterQuality>();
+            governor.tierChanged += g => changes.Add(g.tier);
+            for (int i = 0; i < 40; i++) PlayerLoop.Frame(0.05f);
+            Assert.That(changes, Is.EqualTo(new[] { WaterQuality.Medium }));
+            Assert.That(water.GetComponent<WaterSurface>().quality, Is.EqualTo(WaterQuality.Medium));
+            Assert.That(_logs.Count(l => l.message.Contains("quality High -> Medium")), Is.EqualTo(1));
+        }
+
         [Test]
         public void TenSecondsOfTheSampleWithATapAndAPinchLogNoErrorOrWarning()
         {
