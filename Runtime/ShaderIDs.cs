@@ -51,9 +51,15 @@ namespace SailingPlus.ARWater
 
         // Globals.
         public static readonly int CameraFeedTex = Shader.PropertyToID("_ARWaterCameraFeedTex");
+        public static readonly int EnvironmentDepthTex = Shader.PropertyToID("_ARWaterEnvironmentDepthTex");
+        public static readonly int EnvironmentDepthU = Shader.PropertyToID("_ARWaterEnvironmentDepthU");
+        public static readonly int EnvironmentDepthV = Shader.PropertyToID("_ARWaterEnvironmentDepthV");
+        public static readonly int EnvironmentDepthParams = Shader.PropertyToID("_ARWaterEnvironmentDepthParams");
 
         // AR Foundation's camera background material (ARCameraBackground.material): the camera image it draws.
         public static readonly int ARBackgroundMainTex = Shader.PropertyToID("_MainTex");
+        // Its display transform (set by ARCameraBackground each frame), which ARCore's background applies to its UV.
+        public static readonly int ARBackgroundDisplayTransform = Shader.PropertyToID("_UnityDisplayTransform");
 
         // Material keywords (local).
         public const string KeywordDistortion = "_DISTORTION";

@@ -14,6 +14,14 @@
 // it, real objects rising through it hide it only beyond that band, and in the far half of the band it fades
 // (ARWaterDepthEdge) instead of being cut, which is the soft edge where an object pierces the surface; the near half
 // keeps it fully visible, so the depth noise of the surface it lies on does not dim it.
+//
+// The pulled test cannot tell the real world's depth from the virtual objects' (both are in the depth buffer), so
+// on its own the water would also draw over a virtual object up to the band in front of it (a boat's hull at the
+// waterline). Where the real world's depth image is published too, the fragment tells them apart
+// (ARWaterVirtualInFront): URP's depth texture holds the nearer of the real world and the virtual objects, the depth
+// image the real world alone, the very values the background wrote (so its sensor noise cancels); where the depth
+// texture is nearer, a virtual object is there, and if it is in front of the water fragment the water is hidden
+// there, exactly as the regular depth test would hide it.
 
 // A water vertex moved towards the camera by the fraction `bias` (in [0, 1]) of its distance: the same screen
 // position, the eye depth times (1 - bias). A constant fraction keeps the pulled quad planar in screen space, so
@@ -67,6 +75,35 @@ half ARWaterAbsorbedCover(half cover, float thickness, half absorption)
 {
     float transmitted = exp(-max(float(absorption), 0.0) * max(thickness, 0.0));
     return half(1.0 - (1.0 - saturate(float(cover))) * transmitted);
+}
+
+// The depth image's UV of a screen UV: AR Foundation's display transform as ARCore's background applies it to its
+// full-screen quad's UV ((u, v, 1, 0) * _UnityDisplayTransform, a row vector), given as its rows' first three
+// columns: rowU = (m00, m10, m20), rowV = (m01, m11, m21) (EnvironmentDepthImage.DisplayUVRows, which also mirrors
+// this function in C#).
+float2 ARWaterEnvironmentDepthUV(float2 screenUV, float4 rowU, float4 rowV)
+{
+    float3 p = float3(screenUV, 1.0);
+    return float2(dot(p, rowU.xyz), dot(p, rowV.xyz));
+}
+
+// Relative tolerance between the depth texture and the depth image where both hold the real world: the background
+// wrote the depth buffer from the same texel, so only the depth buffer's quantisation, the eye-depth round trip and
+// the filtering of two nearly equal UVs separate them (about 1e-5 of the distance); a virtual object nearer than
+// the real world by more than this share of its distance counts as virtual (1 mm at 1 m: the waterline itself).
+#define ARWATER_VIRTUAL_DEPTH_TOLERANCE 0.001
+
+// 1 where the depth texture (sceneEyeDepth, the nearer of the real world and the virtual objects) holds a virtual
+// object in front of the water fragment (its eye depth waterEyeDepth), else 0; the pass hides the water there. The
+// real world's depth (realEyeDepth, the depth image times the forward scale) counts as the background wrote it:
+// nearer than the near plane (nearPlane) or 0 (no estimate) it wrote the far clip value, so there anything the depth
+// texture holds nearer than that is virtual. available (0 or 1): whether a depth image is published; 0 changes
+// nothing (before the first depth image, or where the depth texture alone is known).
+half ARWaterVirtualInFront(float sceneEyeDepth, float realEyeDepth, float waterEyeDepth, float nearPlane, float available)
+{
+    float realKnown = step(nearPlane, realEyeDepth);
+    float isReal = realKnown * step(realEyeDepth * (1.0 - ARWATER_VIRTUAL_DEPTH_TOLERANCE), sceneEyeDepth);
+    return half(saturate(available) * (1.0 - isReal) * step(sceneEyeDepth, waterEyeDepth));
 }
 
 #endif // SAILINGPLUS_ARWATER_WATER_DEPTH_INCLUDED

@@ -12,14 +12,16 @@
 // (_DISTORTION), caustic map 2 (_CAUSTICS with _REFRACTION), scene 1 (_REFRACTION), reflection 1
 // (_REFLECTION_PLANAR or _REFLECTION_ANALYTIC): 7 for the
 // effects; URP's depth texture at the refracted UV 1 (_REFRACTION_DEPTH: no leaks) and at the fragment 1 (_DEPTH,
-// the optional depth tier): 9 at most. No loops, no branches.
+// the optional depth tier) and the real world's depth image at the fragment 1 (_DEPTH): 10 at most. No loops, no
+// branches.
 //
 // Depth (ShaderLibrary/WaterDepth.hlsl): where the real world's depth is in the depth buffer (AR Foundation's
 // occlusion), C# sets _DepthTestBias and the vertex stage tests the water's depth that fraction of its distance
 // nearer the camera, so the real surface the water lies on never hides it; real objects in front of it hide it by
 // the depth test alone. Where URP's depth texture holds that depth too, C# also sets _DEPTH: the fragment reads the
 // real surface behind it and scales the refraction and the tint's cover by the water's thickness, and fades out
-// where an object rises through the surface.
+// where an object rises through the surface; with the real world's depth image (ARWaterDepth publishes it) it
+// also hides itself where a virtual object is in front of it, which the pulled test would draw over.
 
 #include "Packages/com.unity.render-pipelines.universal/ShaderLibrary/DeclareOpaqueTexture.hlsl"
 #include "Packages/com.unity.render-pipelines.universal/ShaderLibrary/DeclareDepthTexture.hlsl"
@@ -120,9 +122,15 @@ half4 WaterPassFragment(Varyings input) : SV_Target
     float viewDistance = length(toCamera);
     // Where the depth image has no estimate the depth texture holds the far clip value: unknown, not deep water.
     float rawSceneDepth = SampleSceneDepth(screenUV);
-    float thickness = ARWaterThickness(LinearEyeDepth(rawSceneDepth, _ZBufferParams), input.screenPos.w, viewDistance)
+    float sceneEyeDepth = LinearEyeDepth(rawSceneDepth, _ZBufferParams);
+    float thickness = ARWaterThickness(sceneEyeDepth, input.screenPos.w, viewDistance)
                     * ARWaterDepthKnown(rawSceneDepth, UNITY_RAW_FAR_CLIP_VALUE);
-    half edge = ARWaterDepthEdge(thickness, viewDistance, _DepthTestBias);
+    // A virtual object in front of the water is never drawn over (the pulled test alone would within the band).
+    float2 depthImageUV = ARWaterEnvironmentDepthUV(screenUV, _ARWaterEnvironmentDepthU, _ARWaterEnvironmentDepthV);
+    float realEyeDepth = SAMPLE_TEXTURE2D(_ARWaterEnvironmentDepthTex, sampler_ARWaterEnvironmentDepthTex, depthImageUV).r * _ARWaterEnvironmentDepthParams.y;
+    half edge = ARWaterDepthEdge(thickness, viewDistance, _DepthTestBias)
+              * (1.0 - ARWaterVirtualInFront(sceneEyeDepth, realEyeDepth, input.screenPos.w,
+                                             _ProjectionParams.y, _ARWaterEnvironmentDepthParams.x));
     half refractionStrength = _RefractionStrength * edge * ARWaterDepthRefraction(thickness, _DepthRefractionScale);
     half cover = ARWaterAbsorbedCover(_WaterColor.a, thickness, _Absorption);
 #else

@@ -10,6 +10,10 @@ namespace SailingPlus.ARWater.AR
     // writes it) and URP's depth texture, and publishes the level (EnvironmentDepth) that the water and the caustics
     // read before the camera renders (WaterDepthRules has the decision and the sources). On a phone without depth it
     // publishes None and says so once, as information (WaterDepthReporting): the water then renders as the paper's.
+    // At the DepthTexture level it also publishes the real world's depth image (EnvironmentDepthImage: the occlusion
+    // manager's environmentDepthTexture and the camera background's display transform), with which the water tells
+    // the virtual objects in URP's depth texture from the real world and never draws over them; before the first
+    // depth image, and below that level, it withdraws it and the water renders as before.
     //
     // No managed allocation per frame: it reads properties and compares references; the renderer's settings are
     // looked up again only when the camera's renderer or the pipeline asset changes.
@@ -22,6 +26,9 @@ namespace SailingPlus.ARWater.AR
 
         // What this camera renders with this frame.
         public EnvironmentDepthLevel level => _level;
+
+        // Whether this frame's depth image is published (EnvironmentDepthImage).
+        public bool publishesDepthImage => _publishesImage;
 
         // The AROcclusionManager in use (the assigned one, else this GameObject's).
         public AROcclusionManager boundOcclusionManager => _manager;
@@ -40,6 +47,7 @@ namespace SailingPlus.ARWater.AR
 
         WaterDepthProblems _problems;
         EnvironmentDepthLevel _level;
+        bool _publishesImage;
         ProblemReport _report;
         WaterDepthReporting _reporting;
 
@@ -54,7 +62,9 @@ namespace SailingPlus.ARWater.AR
         void OnDisable()
         {
             EnvironmentDepth.Withdraw(this);
+            EnvironmentDepthImage.Withdraw(this);
             _level = EnvironmentDepthLevel.None;
+            _publishesImage = false;
             _manager = null;
             _pipeline = null;
             _renderer = null;
@@ -74,10 +84,24 @@ namespace SailingPlus.ARWater.AR
             _problems = WaterDepthRules.Check(inputs);
             _level = WaterDepthRules.Level(_problems);
             EnvironmentDepth.Publish(this, _camera, _level);
+            PublishImage();
 
             // Once per change, after the session's start (WaterDepthReporting): a phone without depth logs one line.
             if (_reporting.Next(_problems, inputs.sessionState, out WaterDepthProblems report))
                 _report.Report((int)report, WaterDepthRules.Describe(report), this, WaterDepthRules.IsWarning(report));
+        }
+
+        // The depth image the background wrote this frame's depth from, and the display transform it maps the screen
+        // with (the background material's, as ARCore's shader reads it), only where the water reads it (DepthTexture);
+        // none yet (the getter's null before the first depth image), or no level for it: withdrawn.
+        void PublishImage()
+        {
+            Texture2D image = _level == EnvironmentDepthLevel.DepthTexture && _manager != null ? _manager.environmentDepthTexture : null;
+            Material background = image != null && _background != null ? _background.material : null;
+            _publishesImage = background != null
+                && EnvironmentDepthImage.Publish(this, image, background.GetMatrix(ShaderIDs.ARBackgroundDisplayTransform),
+                    EnvironmentDepthImage.ForwardScale(transform.localToWorldMatrix));
+            if (!_publishesImage) EnvironmentDepthImage.Withdraw(this);
         }
 
         WaterDepthInputs ReadInputs()

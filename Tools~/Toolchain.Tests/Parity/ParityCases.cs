@@ -1,6 +1,8 @@
 using System;
 using System.Collections.Generic;
 using System.Linq;
+using NUnit.Framework;
+using UnityEngine;
 using static SailingPlus.ARWater.Tools.Tests.Parity.ShaderReference;
 
 namespace SailingPlus.ARWater.Tools.Tests.Parity
@@ -404,13 +406,62 @@ namespace SailingPlus.ARWater.Tools.Tests.Parity
              select R(raw, far)).ToList(),
             r => Expected.Of(ShaderReference.DepthKnown(r[0], r[1])));
 
+        // Display transforms as ARCore gives them (identity, the portrait rotations, a mirrored and a cropped one) over
+        // screen UVs at the corners, the centre and off-screen; the reference is the package's C# mirror
+        // (EnvironmentDepthImage.DepthUV of TryDisplayUVRows), which EnvironmentDepthImageTests check against ARCore's
+        // row-vector product.
+        public static IEnumerable<Matrix4x4> DisplayMatrices()
+        {
+            yield return Matrix4x4.identity;
+            yield return Rows(new Vector3(0, 1, 0), new Vector3(-1, 0, 1));    // u' = v, v' = 1 - u
+            yield return Rows(new Vector3(0, -1, 1), new Vector3(1, 0, 0));    // u' = 1 - v, v' = u
+            yield return Rows(new Vector3(-1, 0, 1), new Vector3(0, -1, 1));   // upside down
+            yield return Rows(new Vector3(0.8f, 0, 0.1f), new Vector3(0, 0.9f, 0.05f));   // cropped
+        }
+
+        // A display matrix whose row-vector product gives depth-image u = dot((u, v, 1), u3), v = dot((u, v, 1), v3).
+        static Matrix4x4 Rows(Vector3 u3, Vector3 v3)
+        {
+            var m = Matrix4x4.identity;
+            m.m00 = u3.x; m.m10 = u3.y; m.m20 = u3.z;
+            m.m01 = v3.x; m.m11 = v3.y; m.m21 = v3.z;
+            return m;
+        }
+
+        static float[] DisplayRows(Matrix4x4 m)
+        {
+            Assert.That(SailingPlus.ARWater.EnvironmentDepthImage.TryDisplayUVRows(m, out Vector4 u, out Vector4 v), Is.True, m.ToString());
+            return new[] { u.x, u.y, u.z, u.w, v.x, v.y, v.z, v.w };
+        }
+
+        public static ParityCase EnvironmentDepthUV() => new ParityCase("ARWaterEnvironmentDepthUV", ShaderFunction.EnvironmentDepthUV, Tolerance.Float,
+            (from m in DisplayMatrices()
+             from uv in Each(R(0, 0), R(1, 0), R(0, 1), R(1, 1), R(0.5f, 0.5f), R(0.25f, 0.8f), R(-0.2f, 1.3f))
+             let rows = DisplayRows(m)
+             select R(uv[0], uv[1], 0, 0, rows[0], rows[1], rows[2], rows[3], rows[4], rows[5], rows[6], rows[7])).ToList(),
+            r =>
+            {
+                Vector2 q = SailingPlus.ARWater.EnvironmentDepthImage.DepthUV(new Vector2(r[0], r[1]), new Vector4(r[4], r[5], r[6], r[7]), new Vector4(r[8], r[9], r[10], r[11]));
+                return new Expected(new double?[] { q.x, q.y });
+            });
+
+        // The real world at, just behind, within and beyond the 0.1 % tolerance of the depth texture, unknown (0, and
+        // nearer than the near plane); the depth texture in front of, at and behind the water; published or not.
+        public static ParityCase VirtualInFront() => new ParityCase("ARWaterVirtualInFront", ShaderFunction.VirtualInFront, Tolerance.Float,
+            (from scene in Each(0.5f, 0.99f, 1f, 1.2f, 20f)
+             from realShare in Each(0f, 0.05f, 1f, 1.0005f, 1.0015f, 1.05f, 3f)
+             from water in Each(0.9f, 1f, 1.1f, 1.25f)
+             from available in Each(0f, 1f)
+             select R(scene, scene * realShare, water, 0.1f, available)).ToList(),
+            r => Expected.Of(ShaderReference.VirtualInFront(r[0], r[1], r[2], r[3], r[4])));
+
         public static IEnumerable<ParityCase> All() => new[]
         {
             DecodeFlow(), FlowUVW(), BlendFlowNormals(), NormalTangentToWorld(), ScreenPosition(), ScreenUV(),
             RefractionUV(), ReflectionUV(), FresnelSchlick(), AnalyticBackgroundHit(), BackgroundUV(),
             CausticsRay(), SunMapUV(), CausticsLit(), Specular(),
             DepthTestPosition(), Thickness(), DepthEdge(), DepthRefraction(), AbsorbedCover(), DepthKnown(),
-            UnleakedUV(), OutlineFade(), ReflectionCover(),
+            UnleakedUV(), OutlineFade(), ReflectionCover(), EnvironmentDepthUV(), VirtualInFront(),
         };
     }
 }

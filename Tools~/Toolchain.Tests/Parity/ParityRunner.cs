@@ -101,5 +101,7 @@ namespace SailingPlus.ARWater.Tools.Tests.Parity
         UnleakedUV = 23,
         OutlineFade = 24,
         ReflectionCover = 25,
+        EnvironmentDepthUV = 26,
+        VirtualInFront = 27,
     }
 }

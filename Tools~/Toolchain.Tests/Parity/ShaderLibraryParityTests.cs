@@ -74,6 +74,11 @@ namespace SailingPlus.ARWater.Tools.Tests.Parity
             Assert.That(Count(edge, 0, e => e == 0), Is.GreaterThan(10), "hidden: the real surface beyond the band in front");
             Assert.That(Count(edge, 0, e => e > 0 && e < 1), Is.GreaterThan(10), "inside the soft edge");
             Assert.That(Count(edge, 0, e => e == 1), Is.GreaterThan(10), "on the surface or behind it");
+            var virtualCase = ParityCases.VirtualInFront();
+            Assert.That(Count(virtualCase, 0, v => v == 1), Is.GreaterThan(10), "a virtual object in front of the water");
+            Assert.That(virtualCase.Records.Count(r => r[4] == 1 && r[0] <= r[2] && virtualCase.Reference(r).Components[0] == 0), Is.GreaterThan(10),
+                "the real world in front of the water (within the tolerance): not virtual");
+            Assert.That(virtualCase.Records.Count(r => r[4] == 1 && r[1] < r[3] && r[0] <= r[2]), Is.GreaterThan(10), "the real world unknown, a virtual object in front");
             var cover = ParityCases.AbsorbedCover();
             Assert.That(cover.Records.Count(r => r[0] >= 0 && r[0] < 1 && r[2] > 0 && r[1] > 0 && cover.Reference(r).Components[0] > Math.Max(r[0], 0) + 0.01),
                 Is.GreaterThan(10), "the cover grows with the thickness");
@@ -253,6 +258,19 @@ namespace SailingPlus.ARWater.Tools.Tests.Parity
             var reflectionCover = ParityCases.ReflectionCover();
             yield return new TestCaseData(reflectionCover, (Func<float[], Expected>)(r =>
                 Expected.Of(r[0]))).SetName("Perturbed ReflectionCover: alpha ignored (empty texels reflect black)");
+
+            var depthUV = ParityCases.EnvironmentDepthUV();
+            yield return new TestCaseData(depthUV, (Func<float[], Expected>)(r =>
+                Expected.Of(r[0] * r[4] + r[1] * r[8] + r[6], r[0] * r[5] + r[1] * r[9] + r[10])))
+                .SetName("Perturbed EnvironmentDepthUV: the display transform applied as a column vector (transposed)");
+
+            var virtualInFront = ParityCases.VirtualInFront();
+            yield return new TestCaseData(virtualInFront, (Func<float[], Expected>)(r =>
+                Expected.Of(ShaderReference.VirtualInFront(r[0], r[1], r[2], 0, r[4]))))
+                .SetName("Perturbed VirtualInFront: the near plane ignored (no estimate, or nearer than it, counts as the real world)");
+            yield return new TestCaseData(virtualInFront, (Func<float[], Expected>)(r =>
+                Expected.Of(ShaderReference.VirtualInFront(r[0], r[1], r[2] * 1.2, r[3], r[4]))))
+                .SetName("Perturbed VirtualInFront: virtual objects behind the water hide it too");
 
             var caustics = ParityCases.CausticsRay();
             yield return new TestCaseData(caustics, (Func<float[], Expected>)(r =>

@@ -173,5 +173,14 @@ namespace SailingPlus.ARWater.Tools.Tests.Parity
         // Beer-Lambert: 1 - (1 - saturate(cover)) * exp(-max(absorption, 0) * max(thickness, 0)).
         public static double AbsorbedCover(double cover, double thickness, double absorption) =>
             1 - (1 - Saturate(cover)) * Math.Exp(-Math.Max(absorption, 0) * Math.Max(thickness, 0));
+
+        // A virtual object in front of the water: the depth texture nearer than the real world's depth by more than
+        // 0.1 % of it (or the real world unknown: nearer than the near plane, 0 included) and no farther than the water.
+        public static double VirtualInFront(double scene, double real, double water, double near, double available)
+        {
+            bool realKnown = real >= near;
+            bool isReal = realKnown && scene >= real * (1 - 0.001);
+            return Saturate(available) * (!isReal && scene <= water ? 1 : 0);
+        }
     }
 }

@@ -244,5 +244,81 @@ namespace SailingPlus.ARWater.Tools.Tests.Preview
             Assert.That(soft.fading, Is.GreaterThan(20), "a soft band around the hand: " + seen);
             Assert.That(soft.fading, Is.GreaterThan(cut.fading * 3 + 5), "the depth test alone cuts the water where the soft edge fades it: " + seen);
         }
+
+        // ---- virtual objects crossing the water: the boats' hulls ----
+
+        // Where the water visibly draws: opaque magenta water (every effect off, no outline band) against no water,
+        // with the boats, at the frame's depth level and planted fault.
+        static bool[] Drawn(FrameSettings like)
+        {
+            var s = like.Clone();
+            s.Effects = new Effects { Distortion = false, Refraction = false, Reflection = ReflectionMode.Off, Caustics = false, VirtualObjects = true };
+            s.Water.Clear();
+            s.Water["_WaterColor"] = new[] { 1f, 0f, 1f, 1f };
+            s.Water["_SpecularStrength"] = new[] { 0f };
+            s.Water["_OutlineFade"] = new[] { 0f };
+            var with = Render(s).Frame;
+            s.Effects.Water = false;
+            var without = Render(s).Frame;
+            var drawn = new bool[with.Width * with.Height];
+            for (int i = 0; i < drawn.Length; i++) drawn[i] = PixelDifference(with, without, i) > 0.1f;
+            return drawn;
+        }
+
+        // The boats float in the water, so their hulls cross its surface: near the waterline a hull lies within the
+        // band (bias * distance) in front of the water, where the pulled depth test lets the water win. Without depth
+        // (the exact depth test) the water is hidden wherever a boat is in front of it; with the depth tier it must be
+        // hidden there too, while the floor it lies on (in the depth buffer, read slightly in front) still does not
+        // hide it. Returns the problems, and the counts it saw.
+        static List<string> HullProblems(PlantedFault fault, out string seen)
+        {
+            var problems = new List<string>();
+            var none = Small();
+            none.Effects.VirtualObjects = true;
+            var depth = none.Clone();
+            depth.EnvironmentDepth = EnvironmentDepthLevel.DepthTexture;
+            depth.Fault = fault;
+            var quadSettings = none.Clone();
+            quadSettings.Effects.VirtualObjects = false;
+            bool[] quad = WaterMask(quadSettings), drawnNone = Drawn(none), drawnDepth = Drawn(depth);
+            int inFront = 0, overdrawn = 0, shownNone = 0, shownDepth = 0;
+            for (int i = 0; i < quad.Length; i++)
+            {
+                if (!quad[i]) continue;
+                if (!drawnNone[i])
+                {
+                    inFront++;
+                    if (drawnDepth[i]) overdrawn++;
+                }
+                else
+                {
+                    shownNone++;
+                    if (drawnDepth[i]) shownDepth++;
+                }
+            }
+            seen = $"{inFront} water pixels behind the boats, {overdrawn} of them drawn over with depth; the water shows on {shownDepth} of the {shownNone} pixels it shows on without depth";
+            if (inFront < 100) problems.Add($"only {inFront} water pixels lie behind the boats: the scene does not test the hulls");
+            if (overdrawn > inFront / 200) problems.Add($"the water draws over {overdrawn} of the {inFront} pixels where a boat is in front of it");
+            // The real hand and arm hide some water with depth (a real object in front); the floor must hide none.
+            if (shownDepth < shownNone * 0.9f) problems.Add($"with depth the water shows on only {shownDepth} of {shownNone} pixels: the real surface it lies on hides it");
+            return problems;
+        }
+
+        [Test]
+        public void TheWaterNeverDrawsOverAHullCrossingItsSurface()
+        {
+            var problems = HullProblems(PlantedFault.None, out string seen);
+            Assert.That(problems, Is.Empty, seen);
+            TestContext.WriteLine(seen);
+        }
+
+        // The depth tier as it was (the pulled test alone, no depth image): the hulls are drawn over near the waterline.
+        [Test]
+        public void WithoutTheDepthImageTheWaterDrawingOverTheHullsIsCaught()
+        {
+            var problems = HullProblems(PlantedFault.DepthImageWithheld, out string seen);
+            Assert.That(problems, Has.Some.Contain("draws over"), seen);
+            TestContext.WriteLine(seen);
+        }
     }
 }

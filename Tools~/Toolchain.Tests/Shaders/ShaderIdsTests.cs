@@ -41,7 +41,7 @@ namespace SailingPlus.ARWater.Tools.Tests.Shaders
         }
 
         // Properties of other packages' shaders that the package reads: AR Foundation's camera background material.
-        static readonly string[] ExternalProperties = { "_MainTex" };
+        static readonly string[] ExternalProperties = { "_MainTex", "_UnityDisplayTransform" };
 
         [Test]
         public void EveryShaderIdExistsInTheShaders()
@@ -68,7 +68,8 @@ namespace SailingPlus.ARWater.Tools.Tests.Shaders
             foreach (string k in shaders.SelectMany(s => s.AllPasses()).SelectMany(p => p.KeywordDirectives).SelectMany(d => d.Keywords()))
                 Assert.That(keywords, Does.Contain(k), "keyword missing from ShaderIDs.cs");
             var arGlobals = DeclaredGlobals().Where(g => g.StartsWith("_ARWater", StringComparison.Ordinal)).ToList();
-            Assert.That(arGlobals, Is.EquivalentTo(new[] { "_ARWaterCameraFeedTex" }));
+            Assert.That(arGlobals, Is.EquivalentTo(new[] { "_ARWaterCameraFeedTex", "_ARWaterEnvironmentDepthTex", "_ARWaterEnvironmentDepthU",
+                "_ARWaterEnvironmentDepthV", "_ARWaterEnvironmentDepthParams" }));
             foreach (string g in arGlobals) Assert.That(ids, Does.Contain(g));
         }
 

@@ -41,6 +41,9 @@ namespace SailingPlus.ARWater.Tools.Preview
         public Pose BackgroundPose;              // the background plane as BackgroundPlane placed it for that camera
         public Vector2 BackgroundSize;
         public CameraFeedReaders FeedReaders;    // what reported reading the camera feed while the cameras rendered
+        // EnvironmentDepthImage's globals as the water read them (the vectors; the texture is the preview's depth image).
+        public bool DepthImagePublished;
+        public readonly Dictionary<string, float[]> DepthImageGlobals = new Dictionary<string, float[]>(StringComparer.Ordinal);
         public readonly List<string> Log = new List<string>();
 
         sealed class Recorder : RenderLoop.ICameraRenderer
@@ -96,6 +99,11 @@ namespace SailingPlus.ARWater.Tools.Preview
                 camera.projectionMatrix = phone.Projection;
                 // The preview stands in for ARWaterDepth here: the level it would publish for this camera.
                 EnvironmentDepth.Publish(cameraObject, camera, s.EnvironmentDepth);
+                // And the depth image it publishes at the DepthTexture level: the preview's is screen-aligned (the
+                // identity display transform, as the preview's background samples it), its camera unscaled.
+                if (s.EnvironmentDepth == EnvironmentDepthLevel.DepthTexture && s.Fault != PlantedFault.DepthImageWithheld)
+                    EnvironmentDepthImage.Publish(cameraObject, new Texture2D(1, 1), Matrix4x4.identity,
+                        EnvironmentDepthImage.ForwardScale(cameraObject.transform.localToWorldMatrix));
 
                 waterObject.SetActive(true);
                 RenderLoop.cameraRenderer = recorder;
@@ -131,6 +139,13 @@ namespace SailingPlus.ARWater.Tools.Preview
                     frame.BackgroundSize = new Vector2(t.lossyScale.x, t.lossyScale.y);
                 }
                 frame.FeedReaders = CameraFeedDemand.lastFrame == rendered ? CameraFeedDemand.lastReaders : CameraFeedReaders.None;
+                frame.DepthImagePublished = EnvironmentDepthImage.isAvailable;
+                foreach (var (name, id) in new[] { ("_ARWaterEnvironmentDepthU", ShaderIDs.EnvironmentDepthU), ("_ARWaterEnvironmentDepthV", ShaderIDs.EnvironmentDepthV),
+                             ("_ARWaterEnvironmentDepthParams", ShaderIDs.EnvironmentDepthParams) })
+                {
+                    Vector4 v = Shader.GetGlobalVector(id);
+                    frame.DepthImageGlobals[name] = new[] { v.x, v.y, v.z, v.w };
+                }
                 return frame;
             }
             finally

@@ -141,7 +141,8 @@ namespace SailingPlus.ARWater.Tools.Preview
             result.PackageLog = package.Log;
             var backgroundQuad = new BackgroundQuad(package.BackgroundPose, package.BackgroundSize);
             var globals = Globals();
-            var globalTextures = new Dictionary<string, GpuTexture>(StringComparer.Ordinal);
+            foreach (var g in package.DepthImageGlobals) globals[g.Key] = g.Value;
+            var globalTextures = new Dictionary<string, GpuTexture>(StringComparer.Ordinal) { ["_ARWaterEnvironmentDepthTex"] = DefaultTexture("black") };
 
             // 0. The simulated phone camera (not Unity): the room, supersampled, through the "sensor".
             Timed(timings, "camera image (simulated phone camera)", cmd =>
@@ -179,6 +180,8 @@ namespace SailingPlus.ARWater.Tools.Preview
                         texels[t + 3] = 1f;
                     }
                 _targets.EnvironmentDepth.Upload(texels);
+                // ARWaterDepth's EnvironmentDepthImage: the same image for the water (withdrawn: black, unread).
+                if (package.DepthImagePublished) globalTextures["_ARWaterEnvironmentDepthTex"] = _targets.EnvironmentDepth;
                 timings.Add(new PassTiming("camera image (simulated phone depth)", sw0.Elapsed.TotalMilliseconds));
             }
 

@@ -56,6 +56,8 @@ void main(uint3 id : SV_DispatchThreadID)
         case 23: r.xy = ARWaterUnleakedUV(a.xy, a.zw, b.x, b.y, b.z); break;
         case 24: r.x = ARWaterOutlineFade(a.xy, a.z); break;
         case 25: r.x = ARWaterReflectionCover(a.x, a.y); break;
+        case 26: r.xy = ARWaterEnvironmentDepthUV(a.xy, b, c); break;
+        case 27: r.x = ARWaterVirtualInFront(a.x, a.y, a.z, a.w, b.x); break;
     }
     _Out[id.x] = r;
 }

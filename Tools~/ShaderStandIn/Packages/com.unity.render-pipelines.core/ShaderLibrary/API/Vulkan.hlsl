@@ -11,6 +11,8 @@
 #define CBUFFER_END };
 
 #define TEXTURE2D(textureName) Texture2D textureName
+// Core's Vulkan.hlsl: the same as TEXTURE2D (GLES3.hlsl declares Texture2D_float, a highp texture).
+#define TEXTURE2D_FLOAT(textureName) TEXTURE2D(textureName)
 #define SAMPLER(samplerName) SamplerState samplerName
 #define TEXTURE2D_PARAM(textureName, samplerName) TEXTURE2D(textureName), SAMPLER(samplerName)
 #define TEXTURE2D_ARGS(textureName, samplerName) textureName, samplerName
