@@ -268,8 +268,8 @@ namespace SailingPlus.ARWater.Tools.Tests.Preview
         // The boats float in the water, so their hulls cross its surface: near the waterline a hull lies within the
         // band (bias * distance) in front of the water, where the pulled depth test lets the water win. Without depth
         // (the exact depth test) the water is hidden wherever a boat is in front of it; with the depth tier it must be
-        // hidden there too, while the floor it lies on (in the depth buffer, read slightly in front) still does not
-        // hide it. Returns the problems, and the counts it saw.
+        // hidden there too, while elsewhere it shows exactly where the pulled test alone shows it (the floor it lies on,
+        // in the depth buffer and read slightly in front, does not hide it). Returns the problems, and the counts it saw.
         static List<string> HullProblems(PlantedFault fault, out string seen)
         {
             var problems = new List<string>();
@@ -278,10 +278,13 @@ namespace SailingPlus.ARWater.Tools.Tests.Preview
             var depth = none.Clone();
             depth.EnvironmentDepth = EnvironmentDepthLevel.DepthTexture;
             depth.Fault = fault;
+            // The pulled test alone (before the depth image): the floor does not hide the water there (the tests above).
+            var pulled = depth.Clone();
+            pulled.Fault = PlantedFault.DepthImageWithheld;
             var quadSettings = none.Clone();
             quadSettings.Effects.VirtualObjects = false;
-            bool[] quad = WaterMask(quadSettings), drawnNone = Drawn(none), drawnDepth = Drawn(depth);
-            int inFront = 0, overdrawn = 0, shownNone = 0, shownDepth = 0;
+            bool[] quad = WaterMask(quadSettings), drawnNone = Drawn(none), drawnDepth = Drawn(depth), drawnPulled = Drawn(pulled);
+            int inFront = 0, overdrawn = 0, shownPulled = 0, lost = 0;
             for (int i = 0; i < quad.Length; i++)
             {
                 if (!quad[i]) continue;
@@ -290,17 +293,18 @@ namespace SailingPlus.ARWater.Tools.Tests.Preview
                     inFront++;
                     if (drawnDepth[i]) overdrawn++;
                 }
-                else
+                else if (drawnPulled[i])
                 {
-                    shownNone++;
-                    if (drawnDepth[i]) shownDepth++;
+                    shownPulled++;
+                    if (!drawnDepth[i]) lost++;
                 }
             }
-            seen = $"{inFront} water pixels behind the boats, {overdrawn} of them drawn over with depth; the water shows on {shownDepth} of the {shownNone} pixels it shows on without depth";
+            seen = $"{inFront} water pixels behind the boats, {overdrawn} of them drawn over with depth; of the {shownPulled} pixels the water shows on "
+                   + $"without depth and with the pulled test alone, {lost} hidden";
             if (inFront < 100) problems.Add($"only {inFront} water pixels lie behind the boats: the scene does not test the hulls");
             if (overdrawn > inFront / 200) problems.Add($"the water draws over {overdrawn} of the {inFront} pixels where a boat is in front of it");
-            // The real hand and arm hide some water with depth (a real object in front); the floor must hide none.
-            if (shownDepth < shownNone * 0.9f) problems.Add($"with depth the water shows on only {shownDepth} of {shownNone} pixels: the real surface it lies on hides it");
+            // Away from the boats nothing may change: the floor the water lies on (and the real hand) as before.
+            if (lost > shownPulled / 200) problems.Add($"the water is hidden on {lost} of {shownPulled} pixels where no boat is in front of it: the real surface counts as virtual");
             return problems;
         }
 
