@@ -49,12 +49,12 @@ namespace SailingPlus.ARWater.Tools.Tests.Shaders
         // DESIGN.md's per-effect samples of the water: flow map 1 (shared by the normals and the caustics), normal map 2
         // (_DISTORTION), caustic map 2 (_CAUSTICS, which lights what refraction shows, so only with _REFRACTION), scene 1
         // (_REFRACTION), URP's depth texture at the refracted UV 1 (_REFRACTION_DEPTH, with _REFRACTION), reflection 1,
-        // the depth tier's depth texture 1 (_DEPTH).
+        // the depth tier's depth texture and depth image 2 (_DEPTH).
         static int WaterSamples(IReadOnlyCollection<string> k)
         {
             bool distortion = k.Contains("_DISTORTION"), refraction = k.Contains("_REFRACTION"), caustics = k.Contains("_CAUSTICS") && refraction;
             return (distortion || caustics ? 1 : 0) + (distortion ? 2 : 0) + (caustics ? 2 : 0) + (refraction ? 1 : 0)
-                   + (refraction && k.Contains("_REFRACTION_DEPTH") ? 1 : 0) + (k.Contains("_REFLECTION_OFF") ? 0 : 1) + (k.Contains("_DEPTH") ? 1 : 0);
+                   + (refraction && k.Contains("_REFRACTION_DEPTH") ? 1 : 0) + (k.Contains("_REFLECTION_OFF") ? 0 : 1) + (k.Contains("_DEPTH") ? 2 : 0);
         }
 
         [Test]
@@ -65,37 +65,38 @@ namespace SailingPlus.ARWater.Tools.Tests.Shaders
         }
 
         // DESIGN.md's budget: 7 for the effects (every variant without the optional tiers), 8 with the refraction's
-        // leak test (_REFRACTION_DEPTH), 9 with the depth tier too.
+        // leak test (_REFRACTION_DEPTH), 10 with the depth tier too (the depth texture and the depth image).
         [Test]
-        public void WaterWithEveryEffectOnTakesAtMostSevenSamplesAndOneMorePerDepthTexture()
+        public void WaterWithEveryEffectOnTakesAtMostSevenSamplesOneMoreForTheLeakTestAndTwoForTheDepthTier()
         {
             var water = CompiledShaders.Of(Water);
             var all = water.Where(v => v.Keywords.Contains("_DISTORTION") && v.Keywords.Contains("_REFRACTION") && v.Keywords.Contains("_CAUSTICS")
                                        && !v.Keywords.Contains("_REFLECTION_OFF")).ToList();
             Assert.That(all.Count, Is.EqualTo(2 * 3 * 2));
             foreach (var v in all)
-                Assert.That(v.Fragment.Stats.TextureSamples, Is.EqualTo(7 + (v.Keywords.Contains("_REFRACTION_DEPTH") ? 1 : 0) + (v.Keywords.Contains("_DEPTH") ? 1 : 0)), v.ToString());
+                Assert.That(v.Fragment.Stats.TextureSamples, Is.EqualTo(7 + (v.Keywords.Contains("_REFRACTION_DEPTH") ? 1 : 0) + (v.Keywords.Contains("_DEPTH") ? 2 : 0)), v.ToString());
             Assert.That(water.Where(v => !v.Keywords.Contains("_DEPTH") && !v.Keywords.Contains("_REFRACTION_DEPTH")).Max(v => v.Fragment.Stats.TextureSamples), Is.EqualTo(7));
-            Assert.That(water.Max(v => v.Fragment.Stats.TextureSamples), Is.EqualTo(9));
+            Assert.That(water.Max(v => v.Fragment.Stats.TextureSamples), Is.EqualTo(10));
         }
 
-        // The budget check allows each optional tier its one sample on top of the effects' 7, and nothing more: the
-        // same variants fail when a tier may add none, and a tier keyword of another shader adds nothing here.
+        // The budget check allows each optional tier its samples on top of the effects' 7 (the leak test 1, the depth
+        // tier 2), and nothing more: the same variants fail when a tier may add one less, and a tier keyword of another
+        // shader adds nothing here.
         [Test]
-        public void TheBudgetAllowsExactlyOneMoreSamplePerDepthTextureTier()
+        public void TheBudgetAllowsExactlyTheSamplesOfEachOptionalTier()
         {
             var water = CompiledShaders.Of(Water);
             foreach (var v in water)
                 Assert.That(ShaderBudgets.Budget(v, ShaderBudgets.FragmentSamples[Water]),
-                    Is.EqualTo(7 + (v.Keywords.Contains("_REFRACTION_DEPTH") ? 1 : 0) + (v.Keywords.Contains("_DEPTH") ? 1 : 0)), v.ToString());
+                    Is.EqualTo(7 + (v.Keywords.Contains("_REFRACTION_DEPTH") ? 1 : 0) + (v.Keywords.Contains("_DEPTH") ? 2 : 0)), v.ToString());
             Assert.That(ShaderBudgets.Violations(water), Is.Empty);
 
             // The variants at their full budget with _DEPTH: every effect on, 2 reflections x 3 refraction sources.
-            var noTier = new Dictionary<string, IReadOnlyDictionary<string, int>> { [Water] = new Dictionary<string, int> { ["_DEPTH"] = 0, ["_REFRACTION_DEPTH"] = 1 } };
+            var noTier = new Dictionary<string, IReadOnlyDictionary<string, int>> { [Water] = new Dictionary<string, int> { ["_DEPTH"] = 1, ["_REFRACTION_DEPTH"] = 1 } };
             var failing = ShaderBudgets.Violations(water, null, noTier);
             Assert.That(failing, Has.Count.EqualTo(6), string.Join("\n", failing));
             Assert.That(failing, Has.All.Contain("_DEPTH").And.All.Contain("_CAUSTICS"));
-            var noLeakTest = new Dictionary<string, IReadOnlyDictionary<string, int>> { [Water] = new Dictionary<string, int> { ["_DEPTH"] = 1, ["_REFRACTION_DEPTH"] = 0 } };
+            var noLeakTest = new Dictionary<string, IReadOnlyDictionary<string, int>> { [Water] = new Dictionary<string, int> { ["_DEPTH"] = 2, ["_REFRACTION_DEPTH"] = 0 } };
             failing = ShaderBudgets.Violations(water, null, noLeakTest);
             // With _REFRACTION_DEPTH at its full budget: every effect on, 2 reflections x with or without _DEPTH.
             Assert.That(failing, Has.Count.EqualTo(4), string.Join("\n", failing));
@@ -296,7 +297,7 @@ namespace SailingPlus.ARWater.Tools.Tests.Shaders
             Assert.That(report, Does.Contain("frag-samples").And.Contain("frag-arith"));
             Assert.That(report, Does.Contain("UnityPerMaterial of " + Water + ": identical"));
             Assert.That(report, Does.Contain("texture-sample budgets").And.Contain(": ok"));
-            Assert.That(report, Does.Contain(Water + " <= 7 (+1 with _REFRACTION_DEPTH, +1 with _DEPTH)"));
+            Assert.That(report, Does.Contain(Water + " <= 7 (+1 with _REFRACTION_DEPTH, +2 with _DEPTH)"));
             Assert.That(CompiledShaders.Run.Variants.All(v => v.Fragment.Stats.Arithmetic > 0 || v.Fragment.Stats.TextureSamples == 0));
         }
     }

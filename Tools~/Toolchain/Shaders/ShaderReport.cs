@@ -6,10 +6,10 @@ using System.Text;
 namespace SailingPlus.ARWater.Tools.Shaders
 {
     // Texture samples per fragment allowed for each shader with every effect on (Tools~/DESIGN.md): the effects,
-    // plus exactly what an optional tier that C# switches on adds (URP's depth texture, one sample each: at the
-    // refracted UV for the leak test, at the fragment for the depth tier). So the water's budget is 7 for the
-    // effects (the caustics moved into the water pass: 2, instead of the plane's 4 in a pass of their own), 8 with
-    // the leak test and 9 with the depth tier too.
+    // plus exactly what an optional tier that C# switches on adds (URP's depth texture at the refracted UV for the
+    // leak test: 1; the depth tier: URP's depth texture and the real world's depth image at the fragment, 2). So the
+    // water's budget is 7 for the effects (the caustics moved into the water pass: 2, instead of the plane's 4 in a
+    // pass of their own), 8 with the leak test and 10 with the depth tier too.
     public static class ShaderBudgets
     {
         public static readonly IReadOnlyDictionary<string, int> FragmentSamples = new Dictionary<string, int>
@@ -22,8 +22,9 @@ namespace SailingPlus.ARWater.Tools.Shaders
         // Per shader: the keywords of optional tiers and the samples each may add to FragmentSamples.
         public static readonly IReadOnlyDictionary<string, IReadOnlyDictionary<string, int>> TierSamples = new Dictionary<string, IReadOnlyDictionary<string, int>>
         {
-            // URP's depth texture: at the refracted UV (no leaks), at the fragment (the depth tier)
-            ["Sailing+/AR Water/Water"] = new Dictionary<string, int> { ["_REFRACTION_DEPTH"] = 1, ["_DEPTH"] = 1 },
+            // URP's depth texture at the refracted UV (no leaks); at the fragment, with the real world's depth image
+            // there (the depth tier: the thickness, and the virtual objects in front)
+            ["Sailing+/AR Water/Water"] = new Dictionary<string, int> { ["_REFRACTION_DEPTH"] = 1, ["_DEPTH"] = 2 },
         };
 
         // The budget of one variant: its shader's, plus the samples of every optional tier it has on.
@@ -57,7 +58,7 @@ namespace SailingPlus.ARWater.Tools.Shaders
             return violations;
         }
 
-        // "Water <= 7 (+1 with _REFRACTION_DEPTH, +1 with _DEPTH)" for the report.
+        // "Water <= 7 (+1 with _REFRACTION_DEPTH, +2 with _DEPTH)" for the report.
         public static string Describe(string shader, int budget)
         {
             string text = $"{shader} <= {budget}";
