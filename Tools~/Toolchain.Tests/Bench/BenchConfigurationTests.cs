@@ -128,7 +128,7 @@ namespace SailingPlus.ARWater.Tools.Tests.Bench
             Assert.That(Samples("all", ShaderCosts.WaterRole), Is.EqualTo(8), "flow 1, normal 2, caustics 2, refraction 1, its leak test's depth 1, reflection 1");
             Assert.That(costs.Any(s => s.Configuration.Id == "all" && s.Role == ShaderCosts.CausticsRole), Is.False, "no caustics plane: the water draws them");
             Assert.That(Samples("distortion", ShaderCosts.WaterRole), Is.EqualTo(3), "flow 1, normal 2: the glint reads the normals in every variant");
-            Assert.That(Samples("depth", ShaderCosts.WaterRole), Is.EqualTo(9), "and URP's depth texture at the fragment: the depth tier's budget");
+            Assert.That(Samples("depth", ShaderCosts.WaterRole), Is.EqualTo(10), "and URP's depth texture and the real world's depth image at the fragment: the depth tier's budget");
             Assert.That(costs.All(s => s.Adreno == null), "no Adreno compiler given, no Adreno statistics");
         }
 

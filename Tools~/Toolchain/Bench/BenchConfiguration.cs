@@ -117,7 +117,7 @@ namespace SailingPlus.ARWater.Tools.Bench
             new BenchConfiguration("low", "Low tier (analytic background reflection, no second camera)", null, false, true, true, ReflectionMode.Analytic, false),
             new BenchConfiguration("refr-refl", "Refraction + reflection, no distortion", null, true, false, true, ReflectionMode.Planar, false),
             new BenchConfiguration("refr-refl-dist", "Refraction + reflection + distortion", null, true, true, true, ReflectionMode.Planar, false),
-            // All effects on a phone with depth: what the depth tier adds (its depth sample and math, URP's depth copy).
+            // All effects on a phone with depth: what the depth tier adds (its depth texture and depth image samples and math, URP's depth copy).
             new BenchConfiguration("depth", "All effects with the depth tier (the phone's depth in URP's depth texture)", null, false, true, true, ReflectionMode.Planar, true, depth: true),
         };
 
