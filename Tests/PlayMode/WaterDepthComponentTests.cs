@@ -30,6 +30,8 @@ namespace SailingPlus.ARWater.Tests
             Assert.That(depth.level, Is.EqualTo(EnvironmentDepthLevel.None));
             Camera camera = _camera.GetComponent<Camera>();
             Assert.That(EnvironmentDepth.For(camera), Is.EqualTo(EnvironmentDepthLevel.None));
+            Assert.That(depth.publishesDepthImage, Is.False, "no depth image without depth");
+            Assert.That(EnvironmentDepthImage.isAvailable, Is.False);
             Object.Destroy(depth);
             yield return null;
             Assert.That(EnvironmentDepth.For(camera), Is.EqualTo(EnvironmentDepthLevel.None));
