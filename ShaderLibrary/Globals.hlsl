@@ -11,11 +11,11 @@ TEXTURE2D(_ARWaterCameraFeedTex);
 SAMPLER(sampler_ARWaterCameraFeedTex);
 
 // The depth tier (EnvironmentDepthImage, published by ARWaterDepth): the real world's depth image that AR Foundation's
-// camera background wrote into the depth buffer this frame (eye depth in metres in r, the occlusion manager's
-// environmentDepthTexture, sampled with its own filtering as the background samples it; a float texture: highp on GLES); its UV from the screen UV
-// (ARWaterEnvironmentDepthUV with the rows U and V of the background's display transform); Params x: 1 while an
-// image is published (0 before the first one and without depth: Shader globals never set read 0), y: the camera's
-// forward scale the background multiplies the depth by.
+// camera background wrote into the depth buffer this frame (the occlusion manager's environmentDepthTexture, eye
+// depth in metres in r, sampled with its own sampler state as the background samples it; a float texture: highp on
+// GLES); its UV from the screen UV (ARWaterEnvironmentDepthUV with the rows U and V of the background's display
+// transform); Params x: 1 while an image is published (0 before the first one and without depth: Shader globals never
+// set read 0), y: the camera's forward scale the background multiplies the depth by.
 TEXTURE2D_FLOAT(_ARWaterEnvironmentDepthTex);
 SAMPLER(sampler_ARWaterEnvironmentDepthTex);
 float4 _ARWaterEnvironmentDepthU;
