@@ -10,7 +10,8 @@ namespace SailingPlus.ARWater
     // material's sun-map mode pretends.
     // Its runtime material gets the water's flow block every frame, so the lines move with the water above. Before
     // each camera, where the real world's depth is in the depth buffer (EnvironmentDepth), it tests its depth nearer
-    // the camera by the water's Edge Softness, as the water does: the quad lies under the real ground.
+    // the camera by the water's Edge Softness, as the water does: the quad lies under the real ground; and it draws
+    // before the virtual opaques, so that test meets only the real ground (CausticsPlacement.DrawQueue).
     [DisallowMultipleComponent]
     [RequireComponent(typeof(MeshFilter), typeof(MeshRenderer))]
     [AddComponentMenu("Sailing+/AR Water/Caustics Plane")]
@@ -29,6 +30,8 @@ namespace SailingPlus.ARWater
         Material _originalMaterial;
         Material _template;
         Material _instance;
+        // The runtime material's own queue, as copied from the template.
+        int _materialQueue;
         Mesh _mesh;
         Vector2 _meshSize;
         bool _rendererWasEnabled;
@@ -111,6 +114,7 @@ namespace SailingPlus.ARWater
                 if (template != null)
                 {
                     _instance = RuntimeMaterial.Copy(template);
+                    _materialQueue = _instance.renderQueue;
                     _renderer.sharedMaterial = _instance;
 #if UNITY_EDITOR
                     _templateEdits.Reset(template);
@@ -168,8 +172,11 @@ namespace SailingPlus.ARWater
             if (_instance == null || _source == null || !_renderer.enabled) return;
             Material water = _source.runtimeMaterial;
             if (water == null) return;
-            float bias = EnvironmentDepth.TestBias(EnvironmentDepth.For(camera), water.GetFloat(ShaderIDs.EdgeSoftness));
+            EnvironmentDepthLevel level = EnvironmentDepth.For(camera);
+            float bias = EnvironmentDepth.TestBias(level, water.GetFloat(ShaderIDs.EdgeSoftness));
             if (_instance.GetFloat(ShaderIDs.DepthTestBias) != bias) _instance.SetFloat(ShaderIDs.DepthTestBias, bias);
+            int queue = CausticsPlacement.DrawQueue(level, _materialQueue);
+            if (_instance.renderQueue != queue) _instance.renderQueue = queue;
         }
     
 #if UNITY_EDITOR

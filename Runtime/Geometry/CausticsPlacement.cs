@@ -38,5 +38,16 @@ namespace SailingPlus.ARWater
 
         // The depth the sun-map lookup uses (_CausticsDepth): the requested one, NaN/infinite or negative as 0.
         public static float LookupDepth(float depth) => Finite.Is(depth) && depth > 0F ? depth : 0F;
+
+        // The queue the quad renders in for a camera at this depth level: its material's (Caustics.shader: AlphaTest,
+        // after the virtual opaques, which then hide it by the depth test) without the real world's depth; with it in
+        // the depth buffer, just before the virtual opaques (Geometry - 1, after AR Foundation's background), so its
+        // depth test, pulled towards the camera, meets the real ground alone and a virtual object drawn after it
+        // covers its light (else the light would fall on a boat's hull within the pulled band). Both queues are
+        // opaque ones: URP's opaque texture holds the light either way.
+        public const int BeforeOpaquesQueue = 2000 - 1;   // RenderQueue.Geometry - 1
+
+        public static int DrawQueue(EnvironmentDepthLevel level, int materialQueue)
+            => level == EnvironmentDepthLevel.None ? materialQueue : Mathf.Min(materialQueue, BeforeOpaquesQueue);
     }
 }

@@ -99,5 +99,18 @@ namespace SailingPlus.ARWater.Tests
             Assert.That(flat.x, Is.EqualTo(2F));
             Assert.That(flat.y, Is.EqualTo(1F));
         }
+
+        // Without the real world's depth the plane keeps its material's queue (AlphaTest: after the virtual opaques);
+        // with it in the depth buffer it draws before them (after AR Foundation's background), never later than its
+        // material asks.
+        [Test]
+        public void DrawQueue_IsBeforeTheOpaquesOnlyWithTheRealWorldsDepth()
+        {
+            Assert.That(CausticsPlacement.DrawQueue(EnvironmentDepthLevel.None, 2450), Is.EqualTo(2450));
+            Assert.That(CausticsPlacement.DrawQueue(EnvironmentDepthLevel.DepthBuffer, 2450), Is.EqualTo(1999));
+            Assert.That(CausticsPlacement.DrawQueue(EnvironmentDepthLevel.DepthTexture, 2450), Is.EqualTo(1999));
+            Assert.That(CausticsPlacement.DrawQueue(EnvironmentDepthLevel.DepthTexture, 1500), Is.EqualTo(1500));
+            Assert.That(CausticsPlacement.BeforeOpaquesQueue, Is.GreaterThan(1000), "after the Background queue");
+        }
     }
 }

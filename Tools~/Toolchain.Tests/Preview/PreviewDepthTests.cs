@@ -324,5 +324,48 @@ namespace SailingPlus.ARWater.Tools.Tests.Preview
             Assert.That(problems, Has.Some.Contain("draws over"), seen);
             TestContext.WriteLine(seen);
         }
+
+        // ---- the caustics plane and the boats ----
+
+        // The caustics plane alone (no water) under the boats: the boats' pixels its light changes, at a depth level.
+        // With depth it draws before the virtual opaques (CausticsPlacement.DrawQueue), so a hull within the band in
+        // front of it covers its light instead of receiving it; without depth the exact depth test does the same.
+        static (int boats, int lit) PlaneLightOnBoats(EnvironmentDepthLevel level, PlantedFault fault)
+        {
+            var s = Small();
+            s.Effects = new Effects { Water = false, Caustics = true, CausticsTarget = CausticsTarget.Plane, VirtualObjects = true };
+            s.EnvironmentDepth = level;
+            s.Fault = fault;
+            var lit = Render(s).Frame;
+            var dark = s.Clone();
+            dark.Effects.Caustics = false;
+            var unlit = Render(dark).Frame;
+            var empty = dark.Clone();
+            empty.Effects.VirtualObjects = false;
+            var room = Render(empty).Frame;
+            int boats = 0, changed = 0;
+            for (int i = 0; i < lit.Width * lit.Height; i++)
+            {
+                if (PixelDifference(unlit, room, i) < 0.05f) continue;   // no virtual object drawn here
+                boats++;
+                if (PixelDifference(lit, unlit, i) > 0.02f) changed++;
+            }
+            return (boats, changed);
+        }
+
+        [Test]
+        public void WithDepthTheCausticsPlaneAddsNoLightToTheBoats()
+        {
+            var none = PlaneLightOnBoats(EnvironmentDepthLevel.None, PlantedFault.None);
+            var depth = PlaneLightOnBoats(EnvironmentDepthLevel.DepthTexture, PlantedFault.None);
+            var after = PlaneLightOnBoats(EnvironmentDepthLevel.DepthTexture, PlantedFault.CausticsAfterOpaques);
+            string seen = $"boat pixels lit by the plane: without depth {none.lit} of {none.boats}, with depth {depth.lit} of {depth.boats}, "
+                          + $"with depth drawn after the opaques {after.lit} of {after.boats}";
+            TestContext.WriteLine(seen);
+            Assert.That(depth.boats, Is.GreaterThan(500), seen);
+            Assert.That(depth.lit, Is.LessThanOrEqualTo(depth.boats / 200), "the plane's light falls on the boats: " + seen);
+            // The planted order: its pulled test lets the light onto the hulls within the band.
+            Assert.That(after.lit, Is.GreaterThan(depth.lit + 20), seen);
+        }
     }
 }

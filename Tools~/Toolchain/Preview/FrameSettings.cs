@@ -86,6 +86,7 @@ namespace SailingPlus.ARWater.Tools.Preview
         RefractionLeaks,          // the water without its leak test (no _REFRACTION_DEPTH): the offset lookup shows objects in front
         HardOutline,              // _OutlineFade forced to 0: the water ends in a hard edge
         DepthImageWithheld,       // the depth tier without the real world's depth image (EnvironmentDepthImage): the water draws over virtual objects within the band
+        CausticsAfterOpaques,     // the caustics plane drawn after the virtual opaques whatever its queue: with depth its light falls on hulls within the band
     }
 
     // Everything one preview frame depends on. Defaults are the package's component defaults (WaterSurface,

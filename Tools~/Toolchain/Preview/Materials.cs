@@ -146,6 +146,8 @@ namespace SailingPlus.ARWater.Tools.Preview
                 else if (!vector && source.m_Floats.TryGetValue(id, out float f)) m._values[p.Name] = new[] { f };
             }
             foreach (string keyword in source.shaderKeywords) m._keywords.Add(keyword);
+            // A queue the component set (CausticsPlane draws before the virtual opaques with depth).
+            if (source.renderQueue != pass.Queue) m.RenderQueue = source.renderQueue;
             return m;
         }
 

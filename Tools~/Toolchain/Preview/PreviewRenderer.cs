@@ -247,11 +247,15 @@ namespace SailingPlus.ARWater.Tools.Preview
                 background.SetTexture("_MainTex", _targets.CameraImage);
                 if (depthLevel != EnvironmentDepthLevel.None) background.SetTexture("_EnvironmentDepth", _targets.EnvironmentDepth);
                 DrawFullScreen(cmd, background, camera, globals, globalTextures);
-                if (settings.Effects.VirtualObjects)
-                    foreach (var item in Scene.Virtual.Where(i => Visible(settings, i)).OrderBy(i => i.Material.Queue)) Draw(cmd, item.Material, Mesh(item.Mesh), item.ObjectToWorld, camera, globals, globalTextures, null);
+                // The opaques in queue order, the caustics plane at its material's queue among them (after the virtual
+                // opaques of its own queue; CausticsPlane moves it before them with depth).
+                var opaques = settings.Effects.VirtualObjects ? Scene.Virtual.Where(i => Visible(settings, i)).OrderBy(i => i.Material.Queue).ToList() : new List<Renderable>();
+                int causticsQueue = settings.Fault == PlantedFault.CausticsAfterOpaques ? int.MaxValue : caustics.Queue;
+                foreach (var item in opaques.Where(i => i.Material.Queue <= causticsQueue)) Draw(cmd, item.Material, Mesh(item.Mesh), item.ObjectToWorld, camera, globals, globalTextures, null);
                 if (package.CausticsPlaneDrawn)
                     Draw(cmd, caustics, Mesh(_causticsMesh), package.CausticsTransform, camera, globals, globalTextures, null,
                         settings.Fault == PlantedFault.CausticsOpaque ? BlendMode.Opaque : (BlendMode?)null);
+                foreach (var item in opaques.Where(i => i.Material.Queue > causticsQueue)) Draw(cmd, item.Material, Mesh(item.Mesh), item.ObjectToWorld, camera, globals, globalTextures, null);
                 cmd.EndRenderPass();
             });
             if (depthLevel == EnvironmentDepthLevel.DepthTexture || RefractionDepth(settings))
