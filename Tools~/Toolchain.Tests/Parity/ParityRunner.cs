@@ -101,6 +101,8 @@ namespace SailingPlus.ARWater.Tools.Tests.Parity
         UnleakedUV = 23,
         OutlineFade = 24,
         ReflectionCover = 25,
-        ReflectionTextureUV = 26,
+        EnvironmentDepthUV = 26,
+        VirtualInFront = 27,
+        ReflectionTextureUV = 28,
     }
 }

@@ -244,5 +244,128 @@ namespace SailingPlus.ARWater.Tools.Tests.Preview
             Assert.That(soft.fading, Is.GreaterThan(20), "a soft band around the hand: " + seen);
             Assert.That(soft.fading, Is.GreaterThan(cut.fading * 3 + 5), "the depth test alone cuts the water where the soft edge fades it: " + seen);
         }
+
+        // ---- virtual objects crossing the water: the boats' hulls ----
+
+        // Where the water visibly draws: opaque magenta water (every effect off, no outline band) against no water,
+        // with the boats, at the frame's depth level and planted fault.
+        static bool[] Drawn(FrameSettings like)
+        {
+            var s = like.Clone();
+            s.Effects = new Effects { Distortion = false, Refraction = false, Reflection = ReflectionMode.Off, Caustics = false, VirtualObjects = true };
+            s.Water.Clear();
+            s.Water["_WaterColor"] = new[] { 1f, 0f, 1f, 1f };
+            s.Water["_SpecularStrength"] = new[] { 0f };
+            s.Water["_OutlineFade"] = new[] { 0f };
+            var with = Render(s).Frame;
+            s.Effects.Water = false;
+            var without = Render(s).Frame;
+            var drawn = new bool[with.Width * with.Height];
+            for (int i = 0; i < drawn.Length; i++) drawn[i] = PixelDifference(with, without, i) > 0.1f;
+            return drawn;
+        }
+
+        // The boats float in the water, so their hulls cross its surface: near the waterline a hull lies within the
+        // band (bias * distance) in front of the water, where the pulled depth test lets the water win. Without depth
+        // (the exact depth test) the water is hidden wherever a boat is in front of it; with the depth tier it must be
+        // hidden there too, while elsewhere it shows exactly where the pulled test alone shows it (the floor it lies on,
+        // in the depth buffer and read slightly in front, does not hide it). Returns the problems, and the counts it saw.
+        static List<string> HullProblems(PlantedFault fault, out string seen)
+        {
+            var problems = new List<string>();
+            var none = Small();
+            none.Effects.VirtualObjects = true;
+            var depth = none.Clone();
+            depth.EnvironmentDepth = EnvironmentDepthLevel.DepthTexture;
+            depth.Fault = fault;
+            // The pulled test alone (before the depth image): the floor does not hide the water there (the tests above).
+            var pulled = depth.Clone();
+            pulled.Fault = PlantedFault.DepthImageWithheld;
+            var quadSettings = none.Clone();
+            quadSettings.Effects.VirtualObjects = false;
+            bool[] quad = WaterMask(quadSettings), drawnNone = Drawn(none), drawnDepth = Drawn(depth), drawnPulled = Drawn(pulled);
+            int inFront = 0, overdrawn = 0, shownPulled = 0, lost = 0;
+            for (int i = 0; i < quad.Length; i++)
+            {
+                if (!quad[i]) continue;
+                if (!drawnNone[i])
+                {
+                    inFront++;
+                    if (drawnDepth[i]) overdrawn++;
+                }
+                else if (drawnPulled[i])
+                {
+                    shownPulled++;
+                    if (!drawnDepth[i]) lost++;
+                }
+            }
+            seen = $"{inFront} water pixels behind the boats, {overdrawn} of them drawn over with depth; of the {shownPulled} pixels the water shows on "
+                   + $"without depth and with the pulled test alone, {lost} hidden";
+            if (inFront < 100) problems.Add($"only {inFront} water pixels lie behind the boats: the scene does not test the hulls");
+            if (overdrawn > inFront / 200) problems.Add($"the water draws over {overdrawn} of the {inFront} pixels where a boat is in front of it");
+            // Away from the boats nothing may change: the floor the water lies on (and the real hand) as before.
+            if (lost > shownPulled / 200) problems.Add($"the water is hidden on {lost} of {shownPulled} pixels where no boat is in front of it: the real surface counts as virtual");
+            return problems;
+        }
+
+        [Test]
+        public void TheWaterNeverDrawsOverAHullCrossingItsSurface()
+        {
+            var problems = HullProblems(PlantedFault.None, out string seen);
+            Assert.That(problems, Is.Empty, seen);
+            TestContext.WriteLine(seen);
+        }
+
+        // The depth tier as it was (the pulled test alone, no depth image): the hulls are drawn over near the waterline.
+        [Test]
+        public void WithoutTheDepthImageTheWaterDrawingOverTheHullsIsCaught()
+        {
+            var problems = HullProblems(PlantedFault.DepthImageWithheld, out string seen);
+            Assert.That(problems, Has.Some.Contain("draws over"), seen);
+            TestContext.WriteLine(seen);
+        }
+
+        // ---- the caustics plane and the boats ----
+
+        // The caustics plane alone (no water) under the boats: the boats' pixels its light changes, at a depth level.
+        // With depth it draws before the virtual opaques (CausticsPlacement.DrawQueue), so a hull within the band in
+        // front of it covers its light instead of receiving it; without depth the exact depth test does the same.
+        static (int boats, int lit) PlaneLightOnBoats(EnvironmentDepthLevel level, PlantedFault fault)
+        {
+            var s = Small();
+            s.Effects = new Effects { Water = false, Caustics = true, CausticsTarget = CausticsTarget.Plane, VirtualObjects = true };
+            s.EnvironmentDepth = level;
+            s.Fault = fault;
+            var lit = Render(s).Frame;
+            var dark = s.Clone();
+            dark.Effects.Caustics = false;
+            var unlit = Render(dark).Frame;
+            var empty = dark.Clone();
+            empty.Effects.VirtualObjects = false;
+            var room = Render(empty).Frame;
+            int boats = 0, changed = 0;
+            for (int i = 0; i < lit.Width * lit.Height; i++)
+            {
+                if (PixelDifference(unlit, room, i) < 0.05f) continue;   // no virtual object drawn here
+                boats++;
+                if (PixelDifference(lit, unlit, i) > 0.02f) changed++;
+            }
+            return (boats, changed);
+        }
+
+        [Test]
+        public void WithDepthTheCausticsPlaneAddsNoLightToTheBoats()
+        {
+            var none = PlaneLightOnBoats(EnvironmentDepthLevel.None, PlantedFault.None);
+            var depth = PlaneLightOnBoats(EnvironmentDepthLevel.DepthTexture, PlantedFault.None);
+            var after = PlaneLightOnBoats(EnvironmentDepthLevel.DepthTexture, PlantedFault.CausticsAfterOpaques);
+            string seen = $"boat pixels lit by the plane: without depth {none.lit} of {none.boats}, with depth {depth.lit} of {depth.boats}, "
+                          + $"with depth drawn after the opaques {after.lit} of {after.boats}";
+            TestContext.WriteLine(seen);
+            Assert.That(depth.boats, Is.GreaterThan(500), seen);
+            Assert.That(depth.lit, Is.LessThanOrEqualTo(depth.boats / 200), "the plane's light falls on the boats: " + seen);
+            // The planted order: its pulled test lets the light onto the hulls within the band.
+            Assert.That(after.lit, Is.GreaterThan(depth.lit + 20), seen);
+        }
     }
 }

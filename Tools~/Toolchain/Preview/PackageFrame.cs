@@ -56,6 +56,9 @@ namespace SailingPlus.ARWater.Tools.Preview
         // (the stills: the preview lights the water with the room's light).
         public Vector3? MainLightDirection;
         public Vector3 MainLightColor;
+        // EnvironmentDepthImage's globals as the water read them (the vectors; the texture is the preview's depth image).
+        public bool DepthImagePublished;
+        public readonly Dictionary<string, float[]> DepthImageGlobals = new Dictionary<string, float[]>(StringComparer.Ordinal);
         public readonly List<string> Log = new List<string>();   // what the session logged up to this frame
 
         // The cameras the emulated pipeline renders in a frame, recorded instead of drawn (the preview draws them).
@@ -153,6 +156,13 @@ namespace SailingPlus.ARWater.Tools.Preview
                     frame.BackgroundSize = new Vector2(t.lossyScale.x, t.lossyScale.y);
                 }
                 frame.FeedReaders = CameraFeedDemand.lastFrame == _rendered ? CameraFeedDemand.lastReaders : CameraFeedReaders.None;
+                frame.DepthImagePublished = EnvironmentDepthImage.isAvailable;
+                foreach (var (name, id) in new[] { ("_ARWaterEnvironmentDepthU", ShaderIDs.EnvironmentDepthU), ("_ARWaterEnvironmentDepthV", ShaderIDs.EnvironmentDepthV),
+                             ("_ARWaterEnvironmentDepthParams", ShaderIDs.EnvironmentDepthParams) })
+                {
+                    Vector4 v = Shader.GetGlobalVector(id);
+                    frame.DepthImageGlobals[name] = new[] { v.x, v.y, v.z, v.w };
+                }
                 Light sun = MainLight();
                 if (sun != null)
                 {
@@ -208,6 +218,11 @@ namespace SailingPlus.ARWater.Tools.Preview
             camera.projectionMatrix = phone.Projection;
             // The preview stands in for ARWaterDepth here: the level it would publish for this camera.
             EnvironmentDepth.Publish(cameraObject, camera, s.EnvironmentDepth);
+            // And the depth image it publishes at the DepthTexture level: the preview's is screen-aligned (the
+            // identity display transform, as the preview's background samples it), its camera unscaled.
+            if (s.EnvironmentDepth == EnvironmentDepthLevel.DepthTexture && s.Fault != PlantedFault.DepthImageWithheld)
+                EnvironmentDepthImage.Publish(cameraObject, new Texture2D(1, 1), Matrix4x4.identity,
+                    EnvironmentDepthImage.ForwardScale(cameraObject.transform.localToWorldMatrix));
 
             waterObject.SetActive(true);
             // Two frames: the components start and register, then the frame at the settings' time (exactly, in

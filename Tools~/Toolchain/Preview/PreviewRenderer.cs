@@ -175,7 +175,8 @@ namespace SailingPlus.ARWater.Tools.Preview
             Matrix4x4 Placed(Renderable item) => virtualToWorld is Matrix4x4 m ? m * item.ObjectToWorld : item.ObjectToWorld;
             var backgroundQuad = new BackgroundQuad(package.BackgroundPose, package.BackgroundSize);
             var globals = Globals(package);
-            var globalTextures = new Dictionary<string, GpuTexture>(StringComparer.Ordinal);
+            foreach (var g in package.DepthImageGlobals) globals[g.Key] = g.Value;
+            var globalTextures = new Dictionary<string, GpuTexture>(StringComparer.Ordinal) { ["_ARWaterEnvironmentDepthTex"] = DefaultTexture("black") };
 
             // 0. The simulated phone camera (not Unity): the room, supersampled, through the "sensor".
             Timed(timings, "camera image (simulated phone camera)", cmd =>
@@ -213,6 +214,8 @@ namespace SailingPlus.ARWater.Tools.Preview
                         texels[t + 3] = 1f;
                     }
                 _targets.EnvironmentDepth.Upload(texels);
+                // ARWaterDepth's EnvironmentDepthImage: the same image for the water (withdrawn: black, unread).
+                if (package.DepthImagePublished) globalTextures["_ARWaterEnvironmentDepthTex"] = _targets.EnvironmentDepth;
                 timings.Add(new PassTiming("camera image (simulated phone depth)", sw0.Elapsed.TotalMilliseconds));
             }
 
@@ -289,11 +292,15 @@ namespace SailingPlus.ARWater.Tools.Preview
                 background.SetTexture("_MainTex", _targets.CameraImage);
                 if (depthLevel != EnvironmentDepthLevel.None) background.SetTexture("_EnvironmentDepth", _targets.EnvironmentDepth);
                 DrawFullScreen(cmd, background, camera, globals, globalTextures);
-                if (settings.Effects.VirtualObjects)
-                    foreach (var item in Scene.Virtual.Where(i => Visible(settings, i)).OrderBy(i => i.Material.Queue)) Draw(cmd, item.Material, Mesh(item.Mesh), Placed(item), camera, globals, globalTextures, null);
+                // The opaques in queue order, the caustics plane at its material's queue among them (after the virtual
+                // opaques of its own queue; CausticsPlane moves it before them with depth).
+                var opaques = settings.Effects.VirtualObjects ? Scene.Virtual.Where(i => Visible(settings, i)).OrderBy(i => i.Material.Queue).ToList() : new List<Renderable>();
+                int causticsQueue = settings.Fault == PlantedFault.CausticsAfterOpaques ? int.MaxValue : caustics.Queue;
+                foreach (var item in opaques.Where(i => i.Material.Queue <= causticsQueue)) Draw(cmd, item.Material, Mesh(item.Mesh), Placed(item), camera, globals, globalTextures, null);
                 if (package.CausticsPlaneDrawn)
                     Draw(cmd, caustics, Mesh(_causticsMesh), causticsTransform, camera, globals, globalTextures, null,
                         settings.Fault == PlantedFault.CausticsOpaque ? BlendMode.Opaque : (BlendMode?)null);
+                foreach (var item in opaques.Where(i => i.Material.Queue > causticsQueue)) Draw(cmd, item.Material, Mesh(item.Mesh), Placed(item), camera, globals, globalTextures, null);
                 cmd.EndRenderPass();
             });
             if (depthLevel == EnvironmentDepthLevel.DepthTexture || RefractionDepth(settings))
