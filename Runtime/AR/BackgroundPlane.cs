@@ -208,7 +208,7 @@ namespace SailingPlus.ARWater.AR
             WaterSurface water = _boundReflection != null ? _boundReflection.water : null;
             // TryGetPlane leaves a zero plane ("none": the camera's own view) when the water has none.
             Vector4 plane = Vector4.zero;
-            if (water != null) water.TryGetPlane(out plane);
+            if (water != null && water.TryGetPlane(out Plane p)) plane = new Vector4(p.normal.x, p.normal.y, p.normal.z, p.distance);
             Vector2 size = BackgroundOrbit.ReflectedPlaneSize(pose, camera.worldToCameraMatrix, camera.projectionMatrix, plane, _minimumSize);
             Vector3 parentScale = t.parent != null ? t.parent.lossyScale : Vector3.one;
             t.localScale = new Vector3(size.x / NonZero(parentScale.x), size.y / NonZero(parentScale.y), 1f);

@@ -133,7 +133,7 @@ namespace SailingPlus.ARWater
             Matrix4x4 projection = camera.projectionMatrix;
             bool matricesValid = WaterValidation.IsFinite(view) && WaterValidation.IsFinite(projection);
 
-            bool hasPlane = _water.TryGetPlane(out Vector4 plane);
+            bool hasPlane = _water.TryGetPlaneVector(out Vector4 plane);
             Material material = _water.runtimeMaterial;
             Pose background = default;
             if (matricesValid)

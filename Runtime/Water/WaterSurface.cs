@@ -48,7 +48,16 @@ namespace SailingPlus.ARWater
             }
         }
 
-        public bool TryGetPlane(out Vector4 plane) => PlanarReflectionMath.TryMakePlane(center, up, out plane);
+        // The water's plane (unit normal `up`, through `center`); false, with a zero plane, when its pose is not finite.
+        public bool TryGetPlane(out Plane plane)
+        {
+            bool valid = TryGetPlaneVector(out Vector4 p);
+            plane = new Plane(new Vector3(p.x, p.y, p.z), p.w);
+            return valid;
+        }
+
+        // The same as (a, b, c, d) with ax + by + cz + d = 0: the form the reflection math and the shaders take.
+        internal bool TryGetPlaneVector(out Vector4 plane) => PlanarReflectionMath.TryMakePlane(center, up, out plane);
 
         // World corners of the water quad, in the order of QuadMesh.Horizontal.
         public void GetCorners(out Vector3 c0, out Vector3 c1, out Vector3 c2, out Vector3 c3)
