@@ -59,6 +59,31 @@ namespace SailingPlus.ARWater
         // The same as (a, b, c, d) with ax + by + cz + d = 0: the form the reflection math and the shaders take.
         internal bool TryGetPlaneVector(out Vector4 plane) => PlanarReflectionMath.TryMakePlane(center, up, out plane);
 
+        // The surface current at a world point (metres a second, along the water's plane): where its ripples drift, for
+        // boats that should drift with them (SurfaceCurrent). Zero off the water, while it is not ready, without a
+        // flow map, or when the flow map has no Read/Write (said once: turn it on in its import settings).
+        public Vector3 SampleFlow(Vector3 worldPosition)
+        {
+            if (!isReady || !WaterValidation.IsValidSize(_size)) return Vector3.zero;
+            Transform t = transform;
+            Vector2 uv = SurfaceCurrent.MeshUV(t.InverseTransformPoint(worldPosition), _size);
+            if (!(uv.x >= 0f && uv.x <= 1f && uv.y >= 0f && uv.y <= 1f)) return Vector3.zero;
+            if (!(_instance.GetTexture(ShaderIDs.FlowMap) is Texture2D flowMap)) return Vector3.zero;
+            if (!flowMap.isReadable)
+            {
+                if (!_flowMapUnreadableSaid)
+                {
+                    _flowMapUnreadableSaid = true;
+                    Debug.LogWarning("[Sailing+ AR Water] " + name + ": SampleFlow needs Read/Write on the flow map '" + flowMap.name + "' (its import settings); it returns no current meanwhile.", this);
+                }
+                return Vector3.zero;
+            }
+            Vector2 current = SurfaceCurrent.FromFlowSample(flowMap.GetPixelBilinear(uv.x, uv.y),
+                _instance.GetFloat(ShaderIDs.FlowStrength), _instance.GetFloat(ShaderIDs.FlowSpeed));
+            // Metres along the water's own axes (the shader's uv is the mesh UV times the size in metres).
+            return t.TransformVector(Vector3.right).normalized * current.x + t.TransformVector(Vector3.forward).normalized * current.y;
+        }
+
         // World corners of the water quad, in the order of QuadMesh.Horizontal.
         public void GetCorners(out Vector3 c0, out Vector3 c1, out Vector3 c2, out Vector3 c3)
         {
@@ -95,6 +120,7 @@ namespace SailingPlus.ARWater
         Mesh _mesh;
         Vector2 _meshSize;
         bool _hasFlowMap, _hasNormalMap;
+        bool _flowMapUnreadableSaid;
         bool _dirty = true;
         WaterProblems _problems;
         WaterEffects _effects;

@@ -90,11 +90,16 @@ namespace SailingPlus.ARWater.Tools.Emulation
             Match srgbSetting = Regex.Match(meta, @"^\s+sRGBTexture:\s*(\d)", RegexOptions.Multiline);
             bool srgb = !srgbSetting.Success || srgbSetting.Groups[1].Value == "1";
             Image image = Png.Read(fullPath);
+            Match readable = Regex.Match(meta, @"^\s+isReadable:\s*(\d)", RegexOptions.Multiline);
+            Match wrap = Regex.Match(meta, @"^\s+wrapU:\s*(-?\d)", RegexOptions.Multiline);
             var texture = new Texture2D(image.Width, image.Height)
             {
                 name = Path.GetFileNameWithoutExtension(fullPath),
                 m_Linear = !srgb,
                 m_AssetPath = assetPath,
+                // The importer's Read/Write (off unless set) and wrap mode (0 Repeat, 1 Clamp; -1 left as Repeat).
+                m_Readable = readable.Success && readable.Groups[1].Value == "1",
+                wrapMode = wrap.Success && wrap.Groups[1].Value == "1" ? TextureWrapMode.Clamp : TextureWrapMode.Repeat,
             };
             texture.m_Format = srgb ? GraphicsFormat.R8G8B8A8_SRGB : GraphicsFormat.R8G8B8A8_UNorm;
             for (int y = 0; y < image.Height; y++)

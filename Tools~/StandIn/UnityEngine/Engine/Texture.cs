@@ -16,5 +16,8 @@ namespace UnityEngine
         // Stored for the renderer to read. Repeat is a new Texture2D's (Scripting Reference, Texture.wrapMode); the
         // package sets the mode of every texture it creates, so no other default is relied on.
         public TextureWrapMode wrapMode { get; set; } = TextureWrapMode.Repeat;
+
+        // Render textures and the built-in textures: no CPU copy to read.
+        public virtual bool isReadable => false;
     }
 }

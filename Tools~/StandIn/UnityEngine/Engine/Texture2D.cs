@@ -9,6 +9,10 @@ namespace UnityEngine
         internal Color[] m_Pixels;
         internal bool m_Linear;
         internal string m_AssetPath;
+        // A texture made by script is readable; an imported one only with the importer's Read/Write.
+        internal bool m_Readable = true;
+
+        public override bool isReadable => m_Readable;
 
         static Texture2D s_Black, s_White, s_Gray, s_Normal;
 
@@ -42,6 +46,29 @@ namespace UnityEngine
         public void SetPixel(int x, int y, Color color) => m_Pixels[y * m_Width + x] = color;
 
         public Color GetPixel(int x, int y) => m_Pixels[Mathf.Clamp(y, 0, m_Height - 1) * m_Width + Mathf.Clamp(x, 0, m_Width - 1)];
+
+        // Bilinear between texel centres at (i + 0.5) / width, wrapped by wrapMode (Repeat or Clamp), as the Scripting
+        // Reference describes GetPixelBilinear; a texture without Read/Write throws, as Unity does.
+        public Color GetPixelBilinear(float u, float v)
+        {
+            if (!m_Readable)
+                throw new UnityException("Texture '" + name + "' is not readable, the texture memory can not be accessed from scripts. You can make the texture readable in the Texture Import Settings.");
+            float x = u * m_Width - 0.5f, y = v * m_Height - 0.5f;
+            int x0 = Mathf.FloorToInt(x), y0 = Mathf.FloorToInt(y);
+            float fx = x - x0, fy = y - y0;
+            Color a = Texel(x0, y0), b = Texel(x0 + 1, y0), c = Texel(x0, y0 + 1), d = Texel(x0 + 1, y0 + 1);
+            return Color.Lerp(Color.Lerp(a, b, fx), Color.Lerp(c, d, fx), fy);
+        }
+
+        Color Texel(int x, int y)
+        {
+            if (wrapMode == TextureWrapMode.Repeat)
+            {
+                x = ((x % m_Width) + m_Width) % m_Width;
+                y = ((y % m_Height) + m_Height) % m_Height;
+            }
+            return GetPixel(x, y);
+        }
 
         public void Apply() { }
     }
