@@ -12,11 +12,11 @@ Shader "Sailing+/AR Water/Caustics"
         // The baked caustic map (Textures/Caustics.png), moved by the flow as on the water. Import as linear, Repeat.
         [NoScaleOffset] _CausticsMap("Caustic Map", 2D) = "black" {}
         // Caustic-map tiles per metre (as on the water).
-        _CausticsScale("Caustics Scale (per metre)", Float) = 1.6
+        _CausticsScale("Caustics Scale (per metre)", Range(0.1, 10)) = 1.6
         // Brightness of the added light (times Caustics Color and the main light).
-        _CausticsStrength("Caustics Strength", Float) = 0.3
+        _CausticsStrength("Caustics Strength", Range(0, 4)) = 0.3
         // Caustic flow cycles per second; read by C# to compute _CausticsPhase, not by the shader.
-        _CausticsSpeed("Caustics Speed", Float) = 0.15
+        _CausticsSpeed("Caustics Speed", Range(0, 1)) = 0.15
         // Caustic flow phase, written by C# every frame (WaterClock.FlowPhase of _CausticsSpeed).
         [HideInInspector] _CausticsPhase("Caustics Phase", Vector) = (0, 0, 0, 0)
         // The sun seen from under water, straight above (GPU Gems), for the paper's Sun Map mode. Import as linear, clamped.
@@ -25,27 +25,27 @@ Shader "Sailing+/AR Water/Caustics"
         _CausticsColor("Caustics Color", Color) = (1, 1, 1, 1)
         // Water depth the sun-map lookup pretends, world units; set by C# (CausticsPlane.depth). The quad itself
         // lies just under the surface, on the real ground the AR water stands on.
-        _CausticsDepth("Depth", Float) = 0.2
+        _CausticsDepth("Depth", Range(0, 2)) = 0.2
         // Sun-map UV per unit of refracted-ray slope and depth: the lookup leaves the centre by slope * depth * scale.
         // The shipped normal map refracts the sunlight to slopes of about 0.06 (RMS), so at the default depth 0.2
         // a scale of 20 moves the lookup by ~0.25, beyond the sun disk's radius of 0.1 for most fragments: cells
         // of light on a mostly transparent ground (Figure 18). At 1 it moves by ~0.01, always inside the disk,
         // and the whole plane is white.
-        _SunMapScale("Sun Map Scale", Float) = 20
+        _SunMapScale("Sun Map Scale", Range(1, 100)) = 20
         // Refractive index of water over air.
-        _RefractiveIndex("Refractive Index", Float) = 1.33
+        _RefractiveIndex("Refractive Index", Range(1, 2)) = 1.33
         // As the water: normal-map tiles per metre (CausticsPlane copies the water's value every frame).
-        _Tiling("Tiling", Float) = 1
+        _Tiling("Tiling", Range(0.05, 20)) = 1
         // As the water: flow cycles per second, read by C# for _FlowPhase.
-        _FlowSpeed("Flow Speed", Float) = 0.375
+        _FlowSpeed("Flow Speed", Range(0, 2)) = 0.375
         // As the water: flow-map distortion.
-        _FlowStrength("Flow Strength", Float) = 0.1
+        _FlowStrength("Flow Strength", Range(0, 0.5)) = 0.1
         // As the water: flow offset.
-        _FlowOffset("Flow Offset", Float) = -0.5
+        _FlowOffset("Flow Offset", Range(-1, 1)) = -0.5
         // As the water: UV jump per phase (xy), read by C# for _FlowPhase.
         _Jump("Jump (XY)", Vector) = (0.24, 0.2, 0, 0)
         // As the water: normal-map strength.
-        _NormalStrength("Normal Strength", Float) = 0.4
+        _NormalStrength("Normal Strength", Range(0, 2)) = 0.4
         // As the water: its world size in metres, copied by C# with the flow block (UV times it: per-metre tiling).
         [HideInInspector] _WaterSize("Water Size (m)", Vector) = (1, 1, 0, 0)
         // Flow phase, written by C# every frame, the same as the water's so both move alike.

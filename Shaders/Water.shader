@@ -17,49 +17,49 @@ Shader "Sailing+/AR Water/Water"
         // Normal-map tiles per metre (world units: C# writes the water's size, _WaterSize, so a 0.5 m and a 3 m water
         // have the same ripples). 1 gives ripples of about 2 to 17 cm (1/48 to 1/6 of a tile) beside the sample's
         // 24 cm boats; 3 gives a crumpled-foil look.
-        _Tiling("Tiling (per metre)", Float) = 1
+        _Tiling("Tiling (per metre)", Range(0.05, 20)) = 1
         // Flow cycles per second; read by C# to compute _FlowPhase, not by the shader. 0.375: the calm ripples still
         // drift visibly (the glints move on within a quarter second), and a day is 32,400 cycles, a multiple of 25, so
         // the default jump returns to its start and the water after a day is the same frame.
-        _FlowSpeed("Flow Speed", Float) = 0.375
+        _FlowSpeed("Flow Speed", Range(0, 2)) = 0.375
         // How far the flow map distorts the normal-map UVs.
-        _FlowStrength("Flow Strength", Float) = 0.1
+        _FlowStrength("Flow Strength", Range(0, 0.5)) = 0.1
         // Shifts the distortion of each cycle (Catlike Coding's flow offset; -0.5 centres it).
-        _FlowOffset("Flow Offset", Float) = -0.5
+        _FlowOffset("Flow Offset", Range(-1, 1)) = -0.5
         // UV jump per phase (xy), so the still movement never looks directional; read by C# for _FlowPhase.
         _Jump("Jump (XY)", Vector) = (0.24, 0.2, 0, 0)
         // Normal-map strength: 0.4 tilts the ripples by about 7 degrees (RMS), calm shallow water; the map's own 17
         // degrees (1) reads as wind-whipped foil under the glint.
-        _NormalStrength("Normal Strength", Float) = 0.4
+        _NormalStrength("Normal Strength", Range(0, 2)) = 0.4
         // Screen-UV offset of the refraction per unit of world normal xz (0.1 at normal strength 0.4 bends what lies
         // under the water about as far as the paper's 0.05 at full strength: Figure 15's distorted hand).
-        _RefractionStrength("Refraction Strength", Float) = 0.1
+        _RefractionStrength("Refraction Strength", Range(0, 0.5)) = 0.1
         // Multiplies the Schlick reflectance (k = saturate(Fresnel * strength)), so its angular shape stays. Real
         // water reflects 2-5 % seen 30-50 degrees down, which shows over a lake's dark depths but drowns over a
         // lit table or floor as bright as what it mirrors (the AR case: the boats' reflections vanish). 10 gives
         // 20 % looking straight down, ~35 % at a phone's usual 35 degrees down (the refraction keeps ~65 %) and
         // a full mirror within ~23 degrees of the horizon.
-        _ReflectionStrength("Reflection Strength", Float) = 10
+        _ReflectionStrength("Reflection Strength", Range(0, 20)) = 10
         // Screen-UV offset of the reflection lookup per unit of world normal xz.
-        _ReflectionDistortion("Reflection Distortion", Float) = 0.03
+        _ReflectionDistortion("Reflection Distortion", Range(0, 0.2)) = 0.03
         // Schlick reflectance looking straight down (water: 0.02).
-        _FresnelF0("Fresnel F0", Float) = 0.02
+        _FresnelF0("Fresnel F0", Range(0, 1)) = 0.02
         // Analytic background: width of the fade towards the background quad's edges, in its UV.
-        _BackgroundFade("Background Edge Fade", Float) = 0.1
+        _BackgroundFade("Background Edge Fade", Range(0, 0.5)) = 0.1
         // The main light's glint (ShaderLibrary/Specular.hlsl): the water's reflectance towards the light, 0 = no
         // glint. The lobe is normalised, so this is the share of the light reflected whatever the shininess: the
         // glint's peak is about strength * (shininess + 8) / 8 times the light, 0.8 at 0.012 (real water's 0.02 gives
         // 1.3: sparkles clipping to white everywhere the calm surface faces the light).
-        _SpecularStrength("Specular Strength", Float) = 0.012
+        _SpecularStrength("Specular Strength", Range(0, 0.1)) = 0.012
         // Blinn-Phong exponent of the glint: higher gives smaller, brighter sparkles carrying the same light.
-        _Shininess("Shininess", Float) = 512
+        _Shininess("Shininess", Range(1, 2048)) = 512
         // Depth tier (_DEPTH, set by C# only where the phone has depth): the water thickness in metres behind the
         // surface at which the refraction offset is 1.5 times the paper's; it stays the paper's on the surface the
         // water lies on and approaches twice it for deep water (objects near the surface move less than deep ones).
-        _DepthRefractionScale("Depth Refraction Scale (m)", Float) = 0.05
+        _DepthRefractionScale("Depth Refraction Scale (m)", Range(0.001, 1)) = 0.05
         // Depth tier: Beer-Lambert absorption per metre of water behind the surface; the tint's cover grows from
         // Water Color's alpha with the thickness (3: half the remaining light is absorbed in about 23 cm).
-        _Absorption("Absorption (1/m)", Float) = 3
+        _Absorption("Absorption (1/m)", Range(0, 20)) = 3
         // Depth tier: how far in front of the water, as a fraction of the camera distance (0.03: 3 cm at 1 m), a real
         // surface may read before it hides the water. Up to half of it (the depth noise of the surface the water lies
         // on) the water stays fully visible; over the other half, where a real object rises through it, the water
@@ -73,12 +73,12 @@ Shader "Sailing+/AR Water/Water"
         // light the ripples focus on the ground, above the mean. Import as linear, Repeat, with mipmaps.
         [NoScaleOffset] _CausticsMap("Caustic Map", 2D) = "black" {}
         // Caustic-map tiles per metre (as Tiling for the normals): about 20 cells of light per tile, 3 cm each at 1.6.
-        _CausticsScale("Caustics Scale (per metre)", Float) = 1.6
+        _CausticsScale("Caustics Scale (per metre)", Range(0.1, 10)) = 1.6
         // How much the focused light adds to what is seen through the water: behind * (1 + caustics * strength *
         // light). 0 = none.
-        _CausticsStrength("Caustics Strength", Float) = 1.2
+        _CausticsStrength("Caustics Strength", Range(0, 4)) = 1.2
         // Caustic flow cycles per second; read by C# to compute _CausticsPhase, not by the shader.
-        _CausticsSpeed("Caustics Speed", Float) = 0.15
+        _CausticsSpeed("Caustics Speed", Range(0, 1)) = 0.15
         // The soft outline: the width of the band, a fraction of the water's size from each edge, over which the
         // water (refraction offset, tint, reflection, glint, caustics) fades out into what lies under it (0 = a hard
         // edge); not set from C#.

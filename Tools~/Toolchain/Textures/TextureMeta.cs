@@ -25,7 +25,11 @@ namespace SailingPlus.ARWater.Tools.Textures
 
         public int MaxTextureSize { get; set; } = 2048;
 
-        public static TextureImportSettings LinearData(bool clamp) => new TextureImportSettings { TextureType = 0, SRgb = false, WrapMode = clamp ? 1 : 0 };
+        // Read/Write: a CPU copy scripts can read (the flow map, for WaterSurface.SampleFlow).
+        public bool Readable { get; set; }
+
+        public static TextureImportSettings LinearData(bool clamp, bool readable = false)
+            => new TextureImportSettings { TextureType = 0, SRgb = false, WrapMode = clamp ? 1 : 0, Readable = readable };
 
         public static TextureImportSettings NormalMap() => new TextureImportSettings { TextureType = 1, SRgb = false, WrapMode = 0 };
     }
@@ -76,7 +80,7 @@ namespace SailingPlus.ARWater.Tools.Textures
             L("    heightScale: 0.25");
             L("    normalMapFilter: 0");
             L("    flipGreenChannel: 0");
-            L("  isReadable: 0");
+            L("  isReadable: " + (s.Readable ? 1 : 0));
             L("  streamingMipmaps: 0");
             L("  streamingMipmapsPriority: 0");
             L("  vTOnly: 0");

@@ -35,7 +35,7 @@ namespace SailingPlus.ARWater.Tools.Textures
         // Every texture with its default settings, encoded: exactly what the committed files must be.
         public static IReadOnlyList<Output> GenerateAll() => new[]
         {
-            new Output(FlowMapFile, Images.Png.Encode(FlowMap.Generate(), FlowMap.Format), TextureImportSettings.LinearData(clamp: false)),
+            new Output(FlowMapFile, Images.Png.Encode(FlowMap.Generate(), FlowMap.Format), TextureImportSettings.LinearData(clamp: false, readable: true)),
             new Output(NormalMapFile, Images.Png.Encode(WaterNormalMap.Generate(), WaterNormalMap.Format), TextureImportSettings.NormalMap()),
             new Output(SunMapFile, Images.Png.Encode(SunMap.Generate(), SunMap.Format), TextureImportSettings.LinearData(clamp: true)),
             new Output(CausticMapFile, Images.Png.Encode(CausticMap.Generate(), CausticMap.Format), TextureImportSettings.LinearData(clamp: false)),
