@@ -2,7 +2,7 @@ using UnityEngine.Rendering.Universal;
 
 namespace SailingPlus.ARWater
 {
-    public static class CameraOverride
+    internal static class CameraOverride
     {
         // What URP does for a camera setting with a per-camera override (Opaque Texture, Depth Texture): the camera's
         // own override, or the pipeline asset's setting when it has no UniversalAdditionalCameraData (Scene view) or

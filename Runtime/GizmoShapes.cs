@@ -3,7 +3,7 @@ using UnityEngine;
 namespace SailingPlus.ARWater
 {
     // Points of the shapes the components draw as gizmos (pure, so the shapes are tested headless).
-    public static class GizmoShapes
+    internal static class GizmoShapes
     {
         public const int CircleSegments = 64;
 

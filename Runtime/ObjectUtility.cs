@@ -2,7 +2,7 @@ using UnityEngine;
 
 namespace SailingPlus.ARWater
 {
-    public static class ObjectUtility
+    internal static class ObjectUtility
     {
         // Destroy is deferred and only allowed in Play Mode; edit-mode code (tests, the Editor) must destroy now.
         public static void Destroy(Object obj)

@@ -3,7 +3,7 @@ using UnityEngine;
 namespace SailingPlus.ARWater
 {
     // Logs a component's state once per change, never per frame. The inspector shows the same text.
-    public struct ProblemReport
+    internal struct ProblemReport
     {
         int _reported;
         bool _hasReported;

@@ -5,7 +5,7 @@ namespace SailingPlus.ARWater
 {
     // The components' problem messages: one line per flag that is set. Built only when the problems change
     // (ProblemReport), so the boxing of HasFlag is not a per-frame allocation.
-    public static class ProblemText
+    internal static class ProblemText
     {
         public static void Append<T>(StringBuilder text, T problems, T flag, string line) where T : struct, Enum
         {

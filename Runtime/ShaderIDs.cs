@@ -4,7 +4,7 @@ namespace SailingPlus.ARWater
 {
     // Every shader property ID and keyword name the package sets from C#, cached once.
     // Tools~/DESIGN.md lists them; a headless test checks each against the .shader files.
-    public static class ShaderIDs
+    internal static class ShaderIDs
     {
         // Water and caustics materials (UnityPerMaterial).
         public static readonly int FlowMap = Shader.PropertyToID("_FlowMap");

@@ -25,7 +25,7 @@ namespace SailingPlus.ARWater.AR
         UnsafeLayer = DefaultLayer | WaterLayer,
     }
 
-    public static class BackgroundPlaneRules
+    internal static class BackgroundPlaneRules
     {
         public static BackgroundPlaneProblems Check(int layer, int waterLayer, bool hasMainCamera, int mainCameraMask,
             bool hasReflection, bool reflectionIsPlanar, bool hasMaterial, bool layerShared = false)

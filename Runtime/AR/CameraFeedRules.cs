@@ -27,7 +27,7 @@ namespace SailingPlus.ARWater.AR
         Blocking = NoSession | Unsupported | CameraBackgroundDisabled | NoBackgroundMaterial | ImageStabilization | NoCameraImage,
     }
 
-    public static class CameraFeedRules
+    internal static class CameraFeedRules
     {
         public static CameraFeedProblems Check(ARSessionState state, bool cameraBackgroundEnabled, bool hasBackgroundMaterial, bool imageStabilization,
             bool hasCameraImage = true)

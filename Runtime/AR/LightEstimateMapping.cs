@@ -32,7 +32,7 @@ namespace SailingPlus.ARWater.AR
     }
 
     // The part of a Light (and its transform) the estimate drives.
-    public struct LightSettings
+    internal struct LightSettings
     {
         public Quaternion rotation;
         public Color color;
@@ -63,7 +63,7 @@ namespace SailingPlus.ARWater.AR
     // - averageColorTemperature (Kelvin) goes to Light.colorTemperature with useColorTemperature on.
     // - ambientSphericalHarmonics is already Unity's SphericalHarmonicsL2: it becomes RenderSettings.ambientProbe.
     // Values that are not finite are ignored (the field keeps its last value).
-    public static class LightEstimateMapping
+    internal static class LightEstimateMapping
     {
         // Linear reflectance of photographic middle grey.
         public const float MiddleGrey = 0.18f;

@@ -26,7 +26,7 @@ namespace SailingPlus.ARWater.AR
         Blocking = NoCameraManager | NotRequested | NotSupported,
     }
 
-    public static class LightEstimationRules
+    internal static class LightEstimationRules
     {
         // Frames to wait before judging what the device estimates: the provider may start a mode a few frames after
         // the session (a judgement at the first frame would warn and then take it back).

@@ -60,7 +60,7 @@ namespace SailingPlus.ARWater.AR
     }
 
     // What ARWaterDepth reads each frame, as plain values.
-    public struct WaterDepthInputs
+    internal struct WaterDepthInputs
     {
         public ARSessionState sessionState;
         public bool hasOcclusionManager;
@@ -103,7 +103,7 @@ namespace SailingPlus.ARWater.AR
     // prepass forced by MSAA on OpenGL ES, by depth priming) renders the texture from the virtual objects alone.
     // Rendering after the opaques, the background pass needs the depth texture as input (ConfigureInput(Depth)), so
     // URP copies before it and the texture has no real-world depth. Only a phone can confirm the result.
-    public static class WaterDepthRules
+    internal static class WaterDepthRules
     {
         public static WaterDepthProblems Check(WaterDepthInputs s)
         {
@@ -236,7 +236,7 @@ namespace SailingPlus.ARWater.AR
     // no camera frame yet), which every phone shows for its first frames. So a phone without depth tells one line,
     // "no depth", not "not known yet" first; one with depth tells that its depth is in use. A transient problem that
     // lasts FramesBeforeJudging frames of tracking is told as it is. A plain value: no allocation.
-    public struct WaterDepthReporting
+    internal struct WaterDepthReporting
     {
         // Frames of SessionTracking before a transient problem counts (ARCore reports depth support once its session
         // runs, and the first depth image a few frames later).

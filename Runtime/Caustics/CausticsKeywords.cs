@@ -2,7 +2,7 @@ using UnityEngine;
 
 namespace SailingPlus.ARWater
 {
-    public static class CausticsKeywords
+    internal static class CausticsKeywords
     {
         // The caustics animate with the same flow-distorted normals as the water, or stay still without them.
         public static bool Distortion(WaterEffects effects) => effects.distortion;

@@ -5,7 +5,7 @@ namespace SailingPlus.ARWater
     // The real world's depth per camera and who publishes it. ARWaterDepth (AR assembly) publishes its camera's level
     // every frame; the water and the caustics read it before each camera renders, without depending on AR Foundation.
     // A few cameras at most (one AR camera in practice): fixed slots, no allocation.
-    public static class EnvironmentDepth
+    internal static class EnvironmentDepth
     {
         public const int SlotCount = 4;
 

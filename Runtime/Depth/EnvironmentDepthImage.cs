@@ -7,7 +7,7 @@ namespace SailingPlus.ARWater
     // every frame its camera renders at the DepthTexture level, so the water can tell the real world's depth from
     // the virtual objects' in URP's depth texture and never draws over a virtual object in front of it. One owner
     // at a time (the AR camera's); withdrawn, the shaders read Params.x = 0 and change nothing.
-    public static class EnvironmentDepthImage
+    internal static class EnvironmentDepthImage
     {
         static Object s_Owner;
         static Texture s_Texture;

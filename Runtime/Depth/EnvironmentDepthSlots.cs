@@ -5,7 +5,7 @@ namespace SailingPlus.ARWater
     // EnvironmentDepth's bookkeeping over plain references, so it runs headless (the stand-in cannot make a Camera):
     // a fixed number of (owner, camera, level) slots, one per owner. `isAlive` tells whether an owner still counts
     // (Unity's null check in EnvironmentDepth); a dead owner's slot reads as empty and is reused.
-    public sealed class EnvironmentDepthSlots<TOwner, TCamera> where TOwner : class where TCamera : class
+    internal sealed class EnvironmentDepthSlots<TOwner, TCamera> where TOwner : class where TCamera : class
     {
         readonly TOwner[] _owners;
         readonly TCamera[] _cameras;

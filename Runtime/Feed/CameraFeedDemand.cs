@@ -18,7 +18,7 @@ namespace SailingPlus.ARWater
     // Who needs the camera-feed copy, so ARCameraFeed copies only when something reads it, at the smallest size its
     // readers need. The readers report while cameras render (frame N); the copy of frame N + 1 (onBeforeRender, before
     // any camera) decides from that. Pure rules plus one frame's record; no AR Foundation dependency.
-    public static class CameraFeedDemand
+    internal static class CameraFeedDemand
     {
         // A reader missing for this many frames stops the copy (a camera skipped for a frame does not).
         public const int GraceFrames = 2;

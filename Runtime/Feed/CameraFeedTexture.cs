@@ -4,7 +4,7 @@ namespace SailingPlus.ARWater
 {
     // The global _ARWaterCameraFeedTex and who owns it. ARCameraFeed (AR assembly) publishes its copy each
     // frame; the water reads isAvailable to choose its refraction source without depending on AR Foundation.
-    public static class CameraFeedTexture
+    internal static class CameraFeedTexture
     {
         static Texture s_Current;
 

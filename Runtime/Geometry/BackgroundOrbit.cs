@@ -11,7 +11,7 @@ namespace SailingPlus.ARWater
     // the origin, a NaN/negative radius as 0, a NaN height as 0 (a negative one lowers the plane's centre under
     // the water's), a NaN or zero rotation as facing world forward projected on the water, a NaN pose as
     // Pose.identity.
-    public static class BackgroundOrbit
+    internal static class BackgroundOrbit
     {
         // Below this horizontal length of the camera's forward (cos of the pitch) the camera counts as looking
         // straight down or up, and its up vector gives the yaw: within about 0.06 degrees of vertical.

@@ -10,7 +10,7 @@ namespace SailingPlus.ARWater
     //
     // Degenerate input never gives NaN: a zero/NaN waterUp is taken as world up, a NaN position as the origin,
     // a NaN or negative depth as 0.
-    public static class CausticsPlacement
+    internal static class CausticsPlacement
     {
         // How far under the surface the quad lies, world units: below the water it is seen through, yet too
         // close to it for any parallax between the two to show.

@@ -9,7 +9,7 @@ namespace SailingPlus.ARWater
     // Conventions (Unity's): column vectors (M * v); a plane is Vector4(a, b, c, d) for ax + by + cz + d = 0
     // with a unit normal (a, b, c); camera space is Unity's worldToCameraMatrix space (OpenGL style, the view
     // looks down -z); projection matrices map to clip z in [-w, w] (NDC z = -1 at the near plane).
-    public static class PlanarReflectionMath
+    internal static class PlanarReflectionMath
     {
         // Plane ax+by+cz+d=0 as Vector4(a,b,c,d) with a unit normal; false for a zero/NaN normal or point
         // (then plane = Vector4.zero, which every other function here treats as "no plane").

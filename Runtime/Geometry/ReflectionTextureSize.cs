@@ -4,7 +4,7 @@ using UnityEngine;
 namespace SailingPlus.ARWater
 {
     // Size of the planar-reflection render texture: a fraction of the camera's pixel size per axis.
-    public static class ReflectionTextureSize
+    internal static class ReflectionTextureSize
     {
         // Half the width and half the height: the paper's "quarter of the resolution".
         public const float DefaultScale = 0.5F;

@@ -4,7 +4,7 @@ using UnityEngine;
 namespace SailingPlus.ARWater
 {
     // The part of a camera's view a convex quad covers (the water, for a reflection rendered only where it is seen).
-    public static class ScreenBounds
+    internal static class ScreenBounds
     {
         // The viewport rectangle (x right, y up, [0, 1] as Camera.rect) of the quad c0..c3 seen through viewProjection
         // (Camera.projectionMatrix * worldToCameraMatrix, OpenGL clip space), grown by margin (viewport units, e.g. the

@@ -7,7 +7,7 @@ namespace SailingPlus.ARWater
     // frac(t) and floor(t) * jump (mod 1), so C# computes those in double and the shader never sees a large
     // float time: after a day (86,400 s, above 2^16) a float's 24-bit mantissa resolves only 1/128 s,
     // coarser than a 60 Hz frame, and the water would stutter.
-    public static class WaterClock
+    internal static class WaterClock
     {
         // The largest float below 1: a double just under 1 must not round up to 1 and leave [0, 1).
         const float BelowOne = 1F - 1F / 16777216F;

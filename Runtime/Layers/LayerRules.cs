@@ -1,7 +1,7 @@
 namespace SailingPlus.ARWater
 {
     // Culling masks of the two cameras. Layers are 0..31; -1 means "no layer".
-    public static class LayerRules
+    internal static class LayerRules
     {
         // The layer name the background plane prefers where a project defines it (the setup checker's fix makes it).
         public const string BackgroundLayerName = "AR Water Background";

@@ -5,7 +5,7 @@ namespace SailingPlus.ARWater
     // The governor without the engine: a window of the current tier's frame costs (a ring buffer allocated once) and
     // the state, stepped once per frame through GovernorRules. WaterQualityGovernor feeds it; tests and Tools~/bench
     // feed it scripted traces. Step never allocates.
-    public sealed class FrameBudgetGovernor
+    internal sealed class FrameBudgetGovernor
     {
         readonly float[] _window;
         readonly float[] _scratch;

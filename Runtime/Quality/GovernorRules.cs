@@ -42,7 +42,7 @@ namespace SailingPlus.ARWater
     }
 
     // The governor's memory between frames: a value type, so a decision is a pure function of it.
-    public struct GovernorState
+    internal struct GovernorState
     {
         public WaterQuality tier;
         // Frames since the last change (saturating).
@@ -59,7 +59,7 @@ namespace SailingPlus.ARWater
     }
 
     // Every decision of WaterQualityGovernor, with explicit inputs and no engine calls (tested on scripted traces).
-    public static class GovernorRules
+    internal static class GovernorRules
     {
         public static WaterQuality Clamp(WaterQuality tier)
             => tier < WaterQuality.Low ? WaterQuality.Low : tier > WaterQuality.High ? WaterQuality.High : tier;

@@ -17,7 +17,7 @@ namespace SailingPlus.ARWater
         SkipInvalidMatrices = 4,
     }
 
-    public static class ReflectionRules
+    internal static class ReflectionRules
     {
         // The camera must be at least this far above the water (world units) for a mirror view to exist.
         public const float MinimumHeight = 1e-3f;

@@ -3,7 +3,7 @@ using UnityEngine;
 namespace SailingPlus.ARWater
 {
     // The mirrored camera for one source camera.
-    public struct ReflectionView
+    internal struct ReflectionView
     {
         public Matrix4x4 worldToCamera;
         public Matrix4x4 projection;
@@ -11,7 +11,7 @@ namespace SailingPlus.ARWater
         public Quaternion rotation;
     }
 
-    public static class ReflectionSetup
+    internal static class ReflectionSetup
     {
         // Mirrors the source camera's own matrices (the AR pose and off-centre AR projection of this frame)
         // about the water plane and makes the water the near plane (paper eq. 1 and 2).

@@ -2,7 +2,7 @@ using UnityEngine.Experimental.Rendering;
 
 namespace SailingPlus.ARWater
 {
-    public static class ReflectionTextureRules
+    internal static class ReflectionTextureRules
     {
         // R11G11B10 float: HDR at 32 bits per pixel. Else 8-bit RGBA, sRGB-encoded in a linear project so
         // that the reflection does not band (what RenderTextureFormat.ARGB32 with Default read/write gives).

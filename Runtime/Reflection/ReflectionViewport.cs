@@ -8,7 +8,7 @@ namespace SailingPlus.ARWater
     // where it would in the full texture and the water finds it with one remap of its screen UV. A smaller target
     // rather than Camera.rect: URP renders an offscreen camera with a partial viewport into an intermediate texture
     // and blits it (UniversalRenderer.RequiresIntermediateColorTexture, URP 17.0.4), a second pass for the same pixels.
-    public static class ReflectionViewport
+    internal static class ReflectionViewport
     {
         // The texture's size snaps up to 1/GridCells of the full texture per axis, so it changes (and the texture is
         // created again) only when the bounds cross a step, not with every small move of the phone.

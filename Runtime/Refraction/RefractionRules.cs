@@ -2,7 +2,7 @@ using UnityEngine.Rendering.Universal;
 
 namespace SailingPlus.ARWater
 {
-    public static class RefractionRules
+    internal static class RefractionRules
     {
         // What URP does for a camera: its own override, or the pipeline asset's "Opaque Texture" when it has
         // no UniversalAdditionalCameraData (Scene view) or says "Use Pipeline Settings".

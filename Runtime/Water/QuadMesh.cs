@@ -4,7 +4,7 @@ namespace SailingPlus.ARWater
 {
     // The single quads the package draws: the water and caustics planes (horizontal) and the background plane
     // (vertical, a Unity Quad). Pure arrays, so the geometry is tested headless; Apply writes them to a Mesh.
-    public struct QuadMeshData
+    internal struct QuadMeshData
     {
         public Vector3[] vertices;
         public Vector3[] normals;
@@ -13,7 +13,7 @@ namespace SailingPlus.ARWater
         public int[] triangles;
     }
 
-    public static class QuadMesh
+    internal static class QuadMesh
     {
         // Unity derives the bitangent as cross(normal, tangent.xyz) * tangent.w; w = -1 makes it point along +v,
         // as on Unity's built-in Quad.

@@ -6,7 +6,7 @@ namespace SailingPlus.ARWater
     // (uv - flow * progress) * tiling, uv in metres, progress advancing _FlowSpeed cycles a second, so its pattern moves
     // at flow * _FlowSpeed metres a second, flow = the flow map's decoded RG times _FlowStrength (the UV jump between
     // cycles is hidden by the blend and is no drift). In the water's local axes: x along mesh u, y along mesh v (z).
-    public static class SurfaceCurrent
+    internal static class SurfaceCurrent
     {
         public static Vector2 FromFlowSample(Color flowSample, float flowStrength, float flowSpeed)
         {

@@ -4,7 +4,7 @@ using UnityEngine;
 namespace SailingPlus.ARWater
 {
     // Which of the water shader's local keywords are on (Tools~/DESIGN.md, "Water material").
-    public readonly struct WaterKeywords : IEquatable<WaterKeywords>
+    internal readonly struct WaterKeywords : IEquatable<WaterKeywords>
     {
         public readonly bool distortion;
         public readonly bool refraction;

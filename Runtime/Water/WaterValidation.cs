@@ -21,7 +21,7 @@ namespace SailingPlus.ARWater
         Fatal = MissingMaterial | ZeroSize | InvalidTransform,
     }
 
-    public static class WaterValidation
+    internal static class WaterValidation
     {
         // A water tilted more than this from world up is "not horizontal" (caustics assume a level ground).
         public const float HorizontalToleranceDegrees = 3f;
