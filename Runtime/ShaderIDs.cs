@@ -46,6 +46,15 @@ namespace SailingPlus.ARWater
         public static readonly int SunMapScale = Shader.PropertyToID("_SunMapScale");
         public static readonly int RefractiveIndex = Shader.PropertyToID("_RefractiveIndex");
 
+        // Water material: the ripple simulation's state (WaterRipples).
+        public static readonly int RippleTex = Shader.PropertyToID("_RippleTex");
+
+        // Ripple simulation material (WaterRipples.shader).
+        public static readonly int RippleCoefficients = Shader.PropertyToID("_RippleCoefficients");
+        public static readonly int RippleSlopeScale = Shader.PropertyToID("_RippleSlopeScale");
+        public static readonly int RippleSourceCount = Shader.PropertyToID("_RippleSourceCount");
+        public static readonly int RippleSources = Shader.PropertyToID("_RippleSources");
+
         // Background plane material.
         public static readonly int Brightness = Shader.PropertyToID("_Brightness");
 
@@ -67,5 +76,6 @@ namespace SailingPlus.ARWater
         public const string KeywordRefractionDepth = "_REFRACTION_DEPTH";
         public const string KeywordCausticsModeBaked = "_CAUSTICSMODE_BAKED";
         public const string KeywordCausticsModeSunMap = "_CAUSTICSMODE_SUNMAP";
+        public const string KeywordRipples = "_RIPPLES";
     }
 }

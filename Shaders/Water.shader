@@ -100,6 +100,8 @@ Shader "Sailing+/AR Water/Water"
         [HideInInspector] _BackgroundV("Background V", Vector) = (0, 0, 0, 0)
         // This water's planar reflection, set by C# before each camera renders.
         [HideInInspector][NoScaleOffset] _ReflectionTex("Reflection", 2D) = "black" {}
+        // Written by C# (WaterRipples): the ripple simulation over the water (ba: the slope of its height), read with _RIPPLES.
+        [HideInInspector][NoScaleOffset] _RippleTex("Ripples", 2D) = "black" {}
         // Inspector toggle of _DISTORTION (flow-distorted normals; off = the flat "base shader"); not set from C#.
         [Toggle(_DISTORTION)] _Distortion("Distortion", Float) = 1
         // Inspector toggle of _REFRACTION; not set from C#.
@@ -144,6 +146,8 @@ Shader "Sailing+/AR Water/Water"
             #pragma multi_compile_local_fragment _ _REFRACTION_FEED _REFRACTION_DEPTH
             // Set by C# only where the real world's depth is in URP's depth texture (ARWaterDepth): the depth tier.
             #pragma multi_compile_local_fragment _ _DEPTH
+            // Set by C# only while a WaterRipples simulates this water: one more sample, the ripples' slope on the normal.
+            #pragma shader_feature_local_fragment _RIPPLES
 
             #include "Packages/com.sailingplus.arwater/Shaders/WaterInput.hlsl"
             #include "Packages/com.sailingplus.arwater/Shaders/WaterForwardPass.hlsl"

@@ -12,7 +12,7 @@
 // (_DISTORTION), caustic map 2 (_CAUSTICS with _REFRACTION), scene 1 (_REFRACTION), reflection 1
 // (_REFLECTION_PLANAR or _REFLECTION_ANALYTIC): 7 for the
 // effects; URP's depth texture at the refracted UV 1 (_REFRACTION_DEPTH: no leaks) and at the fragment 1 (_DEPTH,
-// the optional depth tier): 9 at most. No loops, no branches.
+// the optional depth tier): 9 at most; the ripple simulation 1 more (_RIPPLES, WaterRipples). No loops, no branches.
 //
 // Depth (ShaderLibrary/WaterDepth.hlsl): where the real world's depth is in the depth buffer (AR Foundation's
 // occlusion), C# sets _DepthTestBias and the vertex stage tests the water's depth that fraction of its distance
@@ -34,6 +34,7 @@
 #include "Packages/com.sailingplus.arwater/ShaderLibrary/AnalyticBackground.hlsl"
 #include "Packages/com.sailingplus.arwater/ShaderLibrary/Specular.hlsl"
 #include "Packages/com.sailingplus.arwater/ShaderLibrary/WaterDepth.hlsl"
+#include "Packages/com.sailingplus.arwater/ShaderLibrary/RipplesNormal.hlsl"
 
 struct Attributes
 {
@@ -81,13 +82,31 @@ float4 WaterFlowSample(Varyings input)
 #endif
 }
 
-// The world normal every effect uses: flow-distorted with _DISTORTION, else the geometric one.
-half3 WaterSurfaceNormal(Varyings input, float4 flowSample)
+// The ripple simulation's slope at the fragment (_RIPPLES; its texture covers the water's UV), else none.
+half2 WaterRippleSlope(Varyings input)
 {
-#if defined(_DISTORTION)
+#if defined(_RIPPLES)
+    return half2(SAMPLE_TEXTURE2D(_RippleTex, sampler_RippleTex, input.uv).ba);
+#else
+    return 0.0;
+#endif
+}
+
+// The world normal every effect uses: flow-distorted with _DISTORTION, tilted by the ripples with _RIPPLES, else the
+// geometric one.
+half3 WaterSurfaceNormal(Varyings input, float4 flowSample, half2 rippleSlope)
+{
+#if defined(_DISTORTION) || defined(_RIPPLES)
+  #if defined(_DISTORTION)
     // Ripples in world units: the mesh UV (across the water) times its size in metres, so _Tiling is per metre.
     half3 normalTS = ARWaterFlowNormalTS(TEXTURE2D_ARGS(_NormalMap, sampler_NormalMap), input.uv * _WaterSize.xy, flowSample,
                                          _FlowPhase, _Jump.xy, _Tiling, _FlowStrength, _FlowOffset, _NormalStrength);
+  #else
+    half3 normalTS = half3(0.0, 0.0, 1.0);
+  #endif
+  #if defined(_RIPPLES)
+    normalTS = ARWaterAddRippleSlope(normalTS, rippleSlope);
+  #endif
     return ARWaterNormalTangentToWorld(normalTS, input.tangentWS, input.bitangentWS, input.normalWS);
 #else
     return normalize(input.normalWS);
@@ -108,7 +127,8 @@ half3 WaterSceneBehind(float2 uv)
 half4 WaterPassFragment(Varyings input) : SV_Target
 {
     float4 flowSample = WaterFlowSample(input);
-    half3 normalWS = WaterSurfaceNormal(input, flowSample);
+    half2 rippleSlope = WaterRippleSlope(input);
+    half3 normalWS = WaterSurfaceNormal(input, flowSample, rippleSlope);
     float2 screenUV = ARWaterScreenUV(input.screenPos);
     // World positions stay float: a mediump difference of metres-scale positions would band.
     float3 toCamera = _WorldSpaceCameraPos - input.positionWS;
@@ -141,7 +161,7 @@ half4 WaterPassFragment(Varyings input) : SV_Target
   #endif
     half3 behind = WaterSceneBehind(refractedUV);
   #if defined(_CAUSTICS)
-    half caustics = ARWaterSampleFlowCaustics(TEXTURE2D_ARGS(_CausticsMap, sampler_CausticsMap), input.uv * _WaterSize.xy, flowSample,
+    half caustics = ARWaterSampleFlowCaustics(TEXTURE2D_ARGS(_CausticsMap, sampler_CausticsMap), ARWaterRippleCausticsUV(input.uv * _WaterSize.xy, rippleSlope), flowSample,
                                               _CausticsPhase, _Jump.xy, _CausticsScale, _FlowStrength, _FlowOffset);
     behind = ARWaterCausticsLit(behind, caustics, _CausticsStrength, GetMainLight().color);
   #endif

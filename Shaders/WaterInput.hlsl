@@ -51,5 +51,7 @@ TEXTURE2D(_CausticsMap);
 SAMPLER(sampler_CausticsMap);
 TEXTURE2D(_ReflectionTex);
 SAMPLER(sampler_ReflectionTex);
+TEXTURE2D(_RippleTex);
+SAMPLER(sampler_RippleTex);
 
 #endif // SAILINGPLUS_ARWATER_WATER_INPUT_INCLUDED

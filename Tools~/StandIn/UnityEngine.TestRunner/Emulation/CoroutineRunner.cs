@@ -24,7 +24,8 @@ namespace UnityEngine.TestTools.Emulation
             while (wait != Wait.Done)
             {
                 if (++frames > k_MaxFrames) throw new InvalidOperationException("The [UnityTest] ran " + k_MaxFrames + " frames without finishing.");
-                PlayerLoop.Frame(FrameStep,
+                // Time.captureDeltaTime, when a test sets it, is the frame time, as in Unity's player loop.
+                PlayerLoop.Frame(PlayerLoop.captureDeltaTime > 0f ? PlayerLoop.captureDeltaTime : FrameStep,
                     afterUpdate: () => { if (wait == Wait.Update) wait = Advance(stack); },
                     endOfFrame: () => { if (wait == Wait.EndOfFrame) wait = Advance(stack); });
             }

@@ -11,6 +11,7 @@ namespace UnityEngine.Emulation
         internal GpuCommandKind kind;
         internal Texture target, source;
         internal Material material;
+        internal int pass = -1;
         internal bool clearDepth, clearColor;
         internal Color color;
         internal IntPtr pluginCallback;
@@ -47,6 +48,8 @@ namespace UnityEngine.Emulation
             foreach (GpuCommand c in commands)
             {
                 if (c.kind == GpuCommandKind.SetRenderTarget && c.target is RenderTexture rt && !rt.IsCreated()) rt.Create();
+                // A blit into a render texture creates it as a render target does.
+                if (c.kind == GpuCommandKind.Blit && c.target is RenderTexture blitTarget && !blitTarget.IsCreated()) blitTarget.Create();
                 if (c.kind == GpuCommandKind.PluginEvent && c.pluginCallback != IntPtr.Zero)
                     CallRenderEvent(c.pluginCallback, c.eventID);
             }

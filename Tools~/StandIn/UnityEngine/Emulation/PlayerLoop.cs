@@ -13,6 +13,8 @@ namespace UnityEngine.Emulation
 
         internal static double time, unscaledTime;
         internal static float deltaTime, timeScale = 1f;
+        // Time.captureDeltaTime: when above 0, every frame the runner steps advances exactly this much.
+        internal static float captureDeltaTime;
         internal static int frameCount;
         internal static bool inFrame;
 
@@ -24,6 +26,7 @@ namespace UnityEngine.Emulation
             time = unscaledTime = 0;
             deltaTime = 0f;
             timeScale = 1f;
+            captureDeltaTime = 0f;
             frameCount = 0;
         }
 

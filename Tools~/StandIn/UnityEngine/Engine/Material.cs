@@ -13,6 +13,7 @@ namespace UnityEngine
         internal readonly Dictionary<int, Texture> m_Textures = new Dictionary<int, Texture>();
         internal readonly Dictionary<int, Matrix4x4> m_Matrices = new Dictionary<int, Matrix4x4>();
         internal readonly Dictionary<int, (Vector2 scale, Vector2 offset)> m_TextureST = new Dictionary<int, (Vector2, Vector2)>();
+        internal readonly Dictionary<int, Vector4[]> m_VectorArrays = new Dictionary<int, Vector4[]>();
         internal readonly SortedSet<string> m_Keywords = new SortedSet<string>(System.StringComparer.Ordinal);
         int m_RenderQueue = -1;
 
@@ -58,6 +59,7 @@ namespace UnityEngine
             Copy(mat.m_Textures, m_Textures);
             Copy(mat.m_Matrices, m_Matrices);
             Copy(mat.m_TextureST, m_TextureST);
+            Copy(mat.m_VectorArrays, m_VectorArrays);
             m_Keywords.Clear();
             m_Keywords.UnionWith(mat.m_Keywords);
             m_RenderQueue = mat.m_RenderQueue;
@@ -93,6 +95,26 @@ namespace UnityEngine
         // An unset matrix reads zero, as an unset vector does (the emulation's choice: the Scripting Reference is silent).
         public void SetMatrix(int nameID, Matrix4x4 value) => m_Matrices[nameID] = value;
         public Matrix4x4 GetMatrix(int nameID) => m_Matrices.TryGetValue(nameID, out Matrix4x4 m) ? m : Matrix4x4.zero;
+
+        // Unity's documentation of SetVectorArray: the array's size is fixed by its first use on the material; a longer
+        // array later is cut to that size (with an error), a shorter one fills only the first elements. The values are
+        // copied.
+        public void SetVectorArray(int nameID, Vector4[] values)
+        {
+            if (values == null || values.Length == 0) { Debug.LogError("Material.SetVectorArray: empty array"); return; }
+            if (m_VectorArrays.TryGetValue(nameID, out Vector4[] existing))
+            {
+                if (values.Length > existing.Length)
+                    Debug.LogError("Property (" + nameID + ") exceeds previous array size (" + existing.Length + " vs " + values.Length + "). Cap to previous size. Restart Unity to recreate the arrays.");
+                System.Array.Copy(values, existing, System.Math.Min(values.Length, existing.Length));
+                return;
+            }
+            m_VectorArrays[nameID] = (Vector4[])values.Clone();
+        }
+
+        public void SetVectorArray(string name, Vector4[] values) => SetVectorArray(Shader.PropertyToID(name), values);
+
+        public Vector4[] GetVectorArray(int nameID) => m_VectorArrays.TryGetValue(nameID, out Vector4[] v) ? (Vector4[])v.Clone() : null;
 
         public void SetFloat(int nameID, float value) => m_Floats[nameID] = value;
         public void SetFloat(string name, float value) => SetFloat(Shader.PropertyToID(name), value);

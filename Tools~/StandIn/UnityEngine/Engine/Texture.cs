@@ -2,6 +2,10 @@ using UnityEngine.Experimental.Rendering;
 
 namespace UnityEngine
 {
+    public enum FilterMode { Point = 0, Bilinear = 1, Trilinear = 2 }
+
+    public enum TextureWrapMode { Repeat = 0, Clamp = 1, Mirror = 2, MirrorOnce = 3 }
+
     public class Texture : Object
     {
         internal int m_Width, m_Height;
@@ -12,5 +16,9 @@ namespace UnityEngine
         public virtual int width { get => m_Width; set => throw new System.NotSupportedException("Setting the width of this texture type is not supported."); }
         public virtual int height { get => m_Height; set => throw new System.NotSupportedException("Setting the height of this texture type is not supported."); }
         public virtual GraphicsFormat graphicsFormat => m_Format;
+
+        // Unity's defaults for a new texture: bilinear, repeat.
+        public FilterMode filterMode { get; set; } = FilterMode.Bilinear;
+        public TextureWrapMode wrapMode { get; set; } = TextureWrapMode.Repeat;
     }
 }

@@ -14,5 +14,7 @@ namespace UnityEngine
         public static float realtimeSinceStartup => (float)PlayerLoop.unscaledTime;
         public static float timeScale { get => PlayerLoop.timeScale; set => PlayerLoop.timeScale = value < 0f ? 0f : value; }
         public static int frameCount => PlayerLoop.frameCount;
+        // Unity: a fixed frame time whatever the real time (0: off); the emulated runner steps frames of it.
+        public static float captureDeltaTime { get => PlayerLoop.captureDeltaTime; set => PlayerLoop.captureDeltaTime = value > 0f && !float.IsInfinity(value) ? value : 0f; }
     }
 }

@@ -23,7 +23,11 @@ namespace UnityEngine.Rendering
             => m_Commands.Add(new Emulation.GpuCommand { kind = Emulation.GpuCommandKind.Clear, clearDepth = clearDepth, clearColor = clearColor, color = backgroundColor });
 
         public void Blit(Texture source, RenderTargetIdentifier dest, Material mat)
-            => m_Commands.Add(new Emulation.GpuCommand { kind = Emulation.GpuCommandKind.Blit, source = source, target = dest.texture, material = mat });
+            => m_Commands.Add(new Emulation.GpuCommand { kind = Emulation.GpuCommandKind.Blit, source = source, target = dest.texture, material = mat, pass = -1 });
+
+        // pass -1: every pass of the material in turn (Unity's documented default of Blit with a material).
+        public void Blit(Texture source, RenderTargetIdentifier dest, Material mat, int pass)
+            => m_Commands.Add(new Emulation.GpuCommand { kind = Emulation.GpuCommandKind.Blit, source = source, target = dest.texture, material = mat, pass = pass });
 
         public void IssuePluginEvent(IntPtr callback, int eventID)
             => m_Commands.Add(new Emulation.GpuCommand { kind = Emulation.GpuCommandKind.PluginEvent, pluginCallback = callback, eventID = eventID });

@@ -16,5 +16,7 @@
 #define TEXTURE2D_ARGS(textureName, samplerName) textureName, samplerName
 #define SAMPLE_TEXTURE2D(textureName, samplerName, coord2) textureName.Sample(samplerName, coord2)
 #define SAMPLE_TEXTURE2D_LOD(textureName, samplerName, coord2, lod) textureName.SampleLevel(samplerName, coord2, lod)
+// Core's Vulkan.hlsl (and D3D11/GLES3.hlsl): an unfiltered texel fetch at integer coordinates, mip 0.
+#define LOAD_TEXTURE2D(textureName, unCoord2) textureName.Load(int3(unCoord2, 0))
 
 #endif // UNITY_API_VULKAN_INCLUDED

@@ -1,0 +1,182 @@
+using System;
+using UnityEngine;
+
+namespace SailingPlus.ARWater
+{
+    // The coefficients of one simulation step (RippleSimulation.Coefficients): what the shader's Step pass gets.
+    public readonly struct RippleCoefficients
+    {
+        // (c dt / dx)^2 and (c dt / dz)^2: the Laplacian's weights along the texture's x (water local X) and y (local Z).
+        public readonly float kx, kz;
+        // Damping per step inside (a = damping rate * dt) and on the edge cells (a plus the edge loss).
+        public readonly float damping, edgeDamping;
+        // The wave speed after the stability clamp, metres per second.
+        public readonly float waveSpeed;
+
+        public RippleCoefficients(float kx, float kz, float damping, float edgeDamping, float waveSpeed)
+        {
+            this.kx = kx;
+            this.kz = kz;
+            this.damping = damping;
+            this.edgeDamping = edgeDamping;
+            this.waveSpeed = waveSpeed;
+        }
+    }
+
+    // The damped 2D wave equation on the ripple grid, explicit leapfrog (Tools~/DESIGN.md, "Ripples"): the one source
+    // of truth of the discrete equations. Shaders/WaterRipples.shader (ShaderLibrary/RipplesStep.hlsl) computes the same
+    // per cell on the GPU; the headless tests compare the two on lavapipe and run this reference for the stability checks.
+    //
+    // Per cell, with v- = h - h_prev and L the 5-point Laplacian (edge cells mirror themselves: the edges reflect):
+    //   h_next = h + ((1 - a/2) v- + kx (hL + hR - 2h) + kz (hD + hU - 2h)) / (1 + a/2)
+    // The damping term is centred ((v+ + v-) / 2), so the discrete energy
+    //   E = sum (h_next - h)^2 + kx sum_x-edges dh_next dh + kz sum_z-edges dh_next dh
+    // never grows: it falls by sum a/2 (v+ + v-)^2 per step and stays constant with a = 0. It is positive, and the
+    // scheme stable, while kx + kz <= 1 (c dt sqrt(1/dx^2 + 1/dz^2) <= 1; for square cells c dt / dx <= 1/sqrt 2);
+    // Coefficients clamps the wave speed to MaximumCourant of that.
+    public static class RippleSimulation
+    {
+        // kx + kz is kept at or below this (the limit is 1; the margin covers half-float storage rounding).
+        public const float MaximumCourant = 0.98f;
+
+        // The largest edge loss: a = 2 on the edge cells forgets their velocity each step (the most one cell absorbs).
+        public const float MaximumEdgeLoss = 1f;
+
+        // The grid's size and cells are limited so that a mistyped cell size cannot allocate a huge texture.
+        public const int MinimumResolution = 8;
+        public const int MaximumResolution = 1024;
+
+        // Cells across each axis of a water of this world size at this cell size (at least MinimumResolution, at most
+        // MaximumResolution: the cells then grow). Non-finite or non-positive input: the smallest grid.
+        public static Vector2Int Resolution(Vector2 worldSize, float cellSize)
+        {
+            return new Vector2Int(Cells(worldSize.x, cellSize), Cells(worldSize.y, cellSize));
+        }
+
+        static int Cells(float extent, float cellSize)
+        {
+            if (!Finite.Is(extent) || !Finite.Is(cellSize) || extent <= 0f || cellSize <= 0f) return MinimumResolution;
+            double cells = Math.Round((double)extent / cellSize);
+            return (int)Math.Max(MinimumResolution, Math.Min(MaximumResolution, cells));
+        }
+
+        // The fastest wave the grid carries stably at this step length: c dt sqrt(1/dx^2 + 1/dz^2) = sqrt(MaximumCourant).
+        public static float MaximumWaveSpeed(float stepLength, Vector2 cell)
+        {
+            if (!(stepLength > 0f) || !(cell.x > 0f) || !(cell.y > 0f)) return 0f;
+            double inverse = Math.Sqrt(1.0 / ((double)cell.x * cell.x) + 1.0 / ((double)cell.y * cell.y));
+            return (float)(Math.Sqrt(MaximumCourant) / (stepLength * inverse));
+        }
+
+        // The step's coefficients, clamped to stability: the wave speed to MaximumWaveSpeed, the damping to >= 0, the edge
+        // loss to [0, MaximumEdgeLoss]. Non-finite input counts as 0.
+        public static RippleCoefficients Coefficients(float waveSpeed, float dampingRate, float edgeLoss, float stepLength, Vector2 cell)
+        {
+            float speed = Mathf.Clamp(Finite.Or(waveSpeed, 0f), 0f, MaximumWaveSpeed(stepLength, cell));
+            float dt = Finite.Or(stepLength, 0f);
+            float kx = cell.x > 0f ? Square(speed * dt / cell.x) : 0f;
+            float kz = cell.y > 0f ? Square(speed * dt / cell.y) : 0f;
+            float a = Mathf.Max(0f, Finite.Or(dampingRate, 0f)) * dt;
+            float edge = a + 2f * Mathf.Clamp(Finite.Or(edgeLoss, 0f), 0f, MaximumEdgeLoss);
+            return new RippleCoefficients(kx, kz, a, edge, speed);
+        }
+
+        static float Square(float x) => x * x;
+
+        // One cell's next height (ARWaterRippleStep in RipplesStep.hlsl, operation for operation): h and previous this
+        // cell's height now and a step ago; left, right, down, up its neighbours now; a its damping.
+        public static float Step(float h, float previous, float left, float right, float down, float up, float kx, float kz, float a)
+        {
+            float laplacian = kx * (left + right - 2f * h) + kz * (down + up - 2f * h);
+            return h + ((1f - 0.5f * a) * (h - previous) + laplacian) / (1f + 0.5f * a);
+        }
+
+        // Whether a cell lies on the grid's outer ring (ARWaterRippleIsEdge).
+        public static bool IsEdge(int x, int y, int width, int height) => x <= 0 || y <= 0 || x >= width - 1 || y >= height - 1;
+
+        // A source's weight at a cell (ARWaterRippleSourceWeight): a smooth bump, 1 at its centre, 0 from `radius` cells
+        // out (cos^2 falloff: no kink for the Laplacian to ring on). centre and radius in cells.
+        public static float SourceWeight(float cellX, float cellY, float centreX, float centreY, float radius)
+        {
+            float dx = cellX - centreX, dy = cellY - centreY;
+            float d = (float)Math.Sqrt(dx * dx + dy * dy) / Mathf.Max(radius, 1e-3f);
+            float c = 0.5f + 0.5f * (float)Math.Cos(Math.PI * Mathf.Min(d, 1f));
+            return c;
+        }
+
+        // The slope of the heights (per cell of each axis; the shader scales it to world units): central differences.
+        public static Vector2 Gradient(float left, float right, float down, float up) => new Vector2(0.5f * (right - left), 0.5f * (up - down));
+
+        // One whole step of the grid (the GPU's Step pass): current and previous in, next out (width * height, row y at
+        // y * width). Edge cells use their own height for the missing neighbour (mirror edges) and edgeDamping.
+        public static void Step(float[] current, float[] previous, float[] next, int width, int height, in RippleCoefficients k)
+        {
+            for (int y = 0; y < height; y++)
+            {
+                for (int x = 0; x < width; x++)
+                {
+                    int i = y * width + x;
+                    float h = current[i];
+                    float left = current[y * width + Math.Max(x - 1, 0)];
+                    float right = current[y * width + Math.Min(x + 1, width - 1)];
+                    float down = current[Math.Max(y - 1, 0) * width + x];
+                    float up = current[Math.Min(y + 1, height - 1) * width + x];
+                    float a = IsEdge(x, y, width, height) ? k.edgeDamping : k.damping;
+                    next[i] = Step(h, previous[i], left, right, down, up, k.kx, k.kz, a);
+                }
+            }
+        }
+
+        // A source added to the grid (the GPU's Sources pass): its bump times amount, to the height now and a step ago
+        // alike, so it displaces the surface without giving it a velocity (a drop's ring starts at rest).
+        public static void AddSource(float[] current, float[] previous, int width, int height, Vector4 source)
+        {
+            for (int y = 0; y < height; y++)
+            {
+                for (int x = 0; x < width; x++)
+                {
+                    float w = SourceWeight(x, y, source.x, source.y, source.z) * source.w;
+                    current[y * width + x] += w;
+                    previous[y * width + x] += w;
+                }
+            }
+        }
+
+        // The discrete energy that a step without damping conserves (see the class comment), of the state before
+        // (current) and after (next) a step. The stability tests watch it.
+        public static double Energy(float[] current, float[] next, int width, int height, in RippleCoefficients k)
+        {
+            double kinetic = 0.0, potential = 0.0;
+            for (int y = 0; y < height; y++)
+            {
+                for (int x = 0; x < width; x++)
+                {
+                    int i = y * width + x;
+                    double v = (double)next[i] - current[i];
+                    kinetic += v * v;
+                    if (x + 1 < width) potential += k.kx * ((double)next[i + 1] - next[i]) * ((double)current[i + 1] - current[i]);
+                    if (y + 1 < height) potential += k.kz * ((double)next[i + width] - next[i]) * ((double)current[i + width] - current[i]);
+                }
+            }
+            return kinetic + potential;
+        }
+
+        // How many fixed steps are due by `time` (seconds since the simulation started) at `rate` steps per second, given
+        // `done` so far: whole steps, the same count whatever the frame rate (a frame-rate independent surface). A step a
+        // few microseconds short still counts (the clock sums frame times in double). At most maximumSteps at once: after
+        // a long hitch the surface skips the backlog instead of stalling the frame (skipped: how many it drops).
+        public static int DueSteps(double time, double rate, long done, int maximumSteps, out long skipped)
+        {
+            skipped = 0;
+            if (!Finite.Is(time) || !(rate > 0.0) || time < 0.0) return 0;
+            long due = (long)Math.Floor(time * rate + 1e-4) - done;
+            if (due <= 0) return 0;
+            if (due > maximumSteps)
+            {
+                skipped = due - maximumSteps;
+                return maximumSteps;
+            }
+            return (int)due;
+        }
+    }
+}
