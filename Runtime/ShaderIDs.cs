@@ -52,7 +52,6 @@ namespace SailingPlus.ARWater
         // Ripple simulation material (WaterRipples.shader).
         public static readonly int RippleCoefficients = Shader.PropertyToID("_RippleCoefficients");
         public static readonly int RippleSlopeScale = Shader.PropertyToID("_RippleSlopeScale");
-        public static readonly int RippleSourceCount = Shader.PropertyToID("_RippleSourceCount");
         public static readonly int RippleSources = Shader.PropertyToID("_RippleSources");
 
         // Background plane material.

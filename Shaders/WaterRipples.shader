@@ -12,8 +12,6 @@ Shader "Hidden/Sailing+/AR Water/Ripples"
         [HideInInspector] _RippleCoefficients("Coefficients", Vector) = (0, 0, 0, 0)
         // Written by C#: the slope per cell difference in x and z (strength / (1000 * cell size)): heights are millimetres.
         [HideInInspector] _RippleSlopeScale("Slope Scale", Vector) = (0, 0, 0, 0)
-        // Written by C#: how many of _RippleSources the Sources pass adds (at most 16 per pass).
-        [HideInInspector] _RippleSourceCount("Source Count", Float) = 0
     }
 
     SubShader

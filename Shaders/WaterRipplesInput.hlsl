@@ -14,7 +14,6 @@ CBUFFER_START(UnityPerMaterial)
     float4 _RippleSlopeScale;
     // Per source: centre (cells, x and y), radius (cells), height added at the centre (millimetres).
     float4 _RippleSources[ARWATER_RIPPLE_SOURCES_PER_PASS];
-    float _RippleSourceCount;
 CBUFFER_END
 
 TEXTURE2D(_MainTex);

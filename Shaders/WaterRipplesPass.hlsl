@@ -55,10 +55,11 @@ float4 RipplesSourcesFragment(Varyings input) : SV_Target
     int2 size = RipplesSize();
     int2 cell = int2(input.positionCS.xy);
     float4 state = RipplesLoad(cell, size);
+    // Unrolled, no branch: C# zeroes the unused entries, whose height (w) 0 adds nothing.
     float added = 0.0;
+    [unroll]
     for (int i = 0; i < ARWATER_RIPPLE_SOURCES_PER_PASS; i++)
     {
-        if (float(i) >= _RippleSourceCount) break;
         float4 source = _RippleSources[i];
         added += ARWaterRippleSourceWeight(float2(cell), source.xy, source.z) * source.w;
     }

@@ -253,8 +253,8 @@ namespace SailingPlus.ARWater
                 for (int i = batch; i < SourcesPerPass; i++) _batch[i] = Vector4.zero;
                 Array.Copy(_pending, batch, _pending, 0, _pendingCount - batch);
                 _pendingCount -= batch;
+                // Unused entries stay zero: a source of height 0 adds nothing.
                 _material.SetVectorArray(ShaderIDs.RippleSources, _batch);
-                _material.SetFloat(ShaderIDs.RippleSourceCount, batch);
             }
 
             _command.Clear();

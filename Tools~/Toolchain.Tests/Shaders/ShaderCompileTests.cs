@@ -12,6 +12,7 @@ namespace SailingPlus.ARWater.Tools.Tests.Shaders
         const string Water = "Sailing+/AR Water/Water";
         const string Caustics = "Sailing+/AR Water/Caustics";
         const string Background = "Sailing+/AR Water/Background Plane";
+        const string Ripples = "Hidden/Sailing+/AR Water/Ripples";
 
         [Test]
         public void EveryVariantOfEveryPassCompilesForVulkanAndGles3()
@@ -36,8 +37,10 @@ namespace SailingPlus.ARWater.Tools.Tests.Shaders
         public void VariantsAreTheCrossProductOfTheKeywordLines()
         {
             // DESIGN.md: _DISTORTION, _REFRACTION, the reflection enum (3), _CAUSTICS and the C#-set refraction source
-            // (none, _REFRACTION_FEED, _REFRACTION_DEPTH) and _DEPTH.
-            Assert.That(CompiledShaders.Of(Water).Count, Is.EqualTo(2 * 2 * 3 * 2 * 3 * 2));
+            // (none, _REFRACTION_FEED, _REFRACTION_DEPTH), _DEPTH and _RIPPLES (WaterRipples).
+            Assert.That(CompiledShaders.Of(Water).Count, Is.EqualTo(2 * 2 * 3 * 2 * 3 * 2 * 2));
+            // The ripple simulation: one variant for each of its two passes.
+            Assert.That(CompiledShaders.Of(Ripples).Count, Is.EqualTo(2));
             // _DISTORTION, _CAUSTICS and the mode enum (baked, sun map).
             Assert.That(CompiledShaders.Of(Caustics).Count, Is.EqualTo(2 * 2 * 2));
             Assert.That(CompiledShaders.Of(Background).Count, Is.EqualTo(1));
@@ -49,12 +52,13 @@ namespace SailingPlus.ARWater.Tools.Tests.Shaders
         // DESIGN.md's per-effect samples of the water: flow map 1 (shared by the normals and the caustics), normal map 2
         // (_DISTORTION), caustic map 2 (_CAUSTICS, which lights what refraction shows, so only with _REFRACTION), scene 1
         // (_REFRACTION), URP's depth texture at the refracted UV 1 (_REFRACTION_DEPTH, with _REFRACTION), reflection 1,
-        // the depth tier's depth texture 1 (_DEPTH).
+        // the depth tier's depth texture 1 (_DEPTH), the ripple simulation's state 1 (_RIPPLES).
         static int WaterSamples(IReadOnlyCollection<string> k)
         {
             bool distortion = k.Contains("_DISTORTION"), refraction = k.Contains("_REFRACTION"), caustics = k.Contains("_CAUSTICS") && refraction;
             return (distortion || caustics ? 1 : 0) + (distortion ? 2 : 0) + (caustics ? 2 : 0) + (refraction ? 1 : 0)
-                   + (refraction && k.Contains("_REFRACTION_DEPTH") ? 1 : 0) + (k.Contains("_REFLECTION_OFF") ? 0 : 1) + (k.Contains("_DEPTH") ? 1 : 0);
+                   + (refraction && k.Contains("_REFRACTION_DEPTH") ? 1 : 0) + (k.Contains("_REFLECTION_OFF") ? 0 : 1) + (k.Contains("_DEPTH") ? 1 : 0)
+                   + (k.Contains("_RIPPLES") ? 1 : 0);
         }
 
         [Test]
@@ -65,18 +69,20 @@ namespace SailingPlus.ARWater.Tools.Tests.Shaders
         }
 
         // DESIGN.md's budget: 7 for the effects (every variant without the optional tiers), 8 with the refraction's
-        // leak test (_REFRACTION_DEPTH), 9 with the depth tier too.
+        // leak test (_REFRACTION_DEPTH), 9 with the depth tier too, one more with the ripples (_RIPPLES).
         [Test]
         public void WaterWithEveryEffectOnTakesAtMostSevenSamplesAndOneMorePerDepthTexture()
         {
             var water = CompiledShaders.Of(Water);
             var all = water.Where(v => v.Keywords.Contains("_DISTORTION") && v.Keywords.Contains("_REFRACTION") && v.Keywords.Contains("_CAUSTICS")
                                        && !v.Keywords.Contains("_REFLECTION_OFF")).ToList();
-            Assert.That(all.Count, Is.EqualTo(2 * 3 * 2));
+            Assert.That(all.Count, Is.EqualTo(2 * 3 * 2 * 2));
             foreach (var v in all)
-                Assert.That(v.Fragment.Stats.TextureSamples, Is.EqualTo(7 + (v.Keywords.Contains("_REFRACTION_DEPTH") ? 1 : 0) + (v.Keywords.Contains("_DEPTH") ? 1 : 0)), v.ToString());
-            Assert.That(water.Where(v => !v.Keywords.Contains("_DEPTH") && !v.Keywords.Contains("_REFRACTION_DEPTH")).Max(v => v.Fragment.Stats.TextureSamples), Is.EqualTo(7));
-            Assert.That(water.Max(v => v.Fragment.Stats.TextureSamples), Is.EqualTo(9));
+                Assert.That(v.Fragment.Stats.TextureSamples, Is.EqualTo(7 + (v.Keywords.Contains("_REFRACTION_DEPTH") ? 1 : 0) + (v.Keywords.Contains("_DEPTH") ? 1 : 0)
+                                                                        + (v.Keywords.Contains("_RIPPLES") ? 1 : 0)), v.ToString());
+            Assert.That(water.Where(v => !v.Keywords.Contains("_DEPTH") && !v.Keywords.Contains("_REFRACTION_DEPTH") && !v.Keywords.Contains("_RIPPLES"))
+                .Max(v => v.Fragment.Stats.TextureSamples), Is.EqualTo(7));
+            Assert.That(water.Max(v => v.Fragment.Stats.TextureSamples), Is.EqualTo(10));
         }
 
         // The budget check allows each optional tier its one sample on top of the effects' 7, and nothing more: the
@@ -87,19 +93,25 @@ namespace SailingPlus.ARWater.Tools.Tests.Shaders
             var water = CompiledShaders.Of(Water);
             foreach (var v in water)
                 Assert.That(ShaderBudgets.Budget(v, ShaderBudgets.FragmentSamples[Water]),
-                    Is.EqualTo(7 + (v.Keywords.Contains("_REFRACTION_DEPTH") ? 1 : 0) + (v.Keywords.Contains("_DEPTH") ? 1 : 0)), v.ToString());
+                    Is.EqualTo(7 + (v.Keywords.Contains("_REFRACTION_DEPTH") ? 1 : 0) + (v.Keywords.Contains("_DEPTH") ? 1 : 0) + (v.Keywords.Contains("_RIPPLES") ? 1 : 0)), v.ToString());
             Assert.That(ShaderBudgets.Violations(water), Is.Empty);
 
-            // The variants at their full budget with _DEPTH: every effect on, 2 reflections x 3 refraction sources.
-            var noTier = new Dictionary<string, IReadOnlyDictionary<string, int>> { [Water] = new Dictionary<string, int> { ["_DEPTH"] = 0, ["_REFRACTION_DEPTH"] = 1 } };
+            // The variants at their full budget with _DEPTH: every effect on, 2 reflections x 3 refraction sources x with or
+            // without _RIPPLES.
+            var noTier = new Dictionary<string, IReadOnlyDictionary<string, int>> { [Water] = new Dictionary<string, int> { ["_DEPTH"] = 0, ["_REFRACTION_DEPTH"] = 1, ["_RIPPLES"] = 1 } };
             var failing = ShaderBudgets.Violations(water, null, noTier);
-            Assert.That(failing, Has.Count.EqualTo(6), string.Join("\n", failing));
+            Assert.That(failing, Has.Count.EqualTo(12), string.Join("\n", failing));
             Assert.That(failing, Has.All.Contain("_DEPTH").And.All.Contain("_CAUSTICS"));
-            var noLeakTest = new Dictionary<string, IReadOnlyDictionary<string, int>> { [Water] = new Dictionary<string, int> { ["_DEPTH"] = 1, ["_REFRACTION_DEPTH"] = 0 } };
+            var noLeakTest = new Dictionary<string, IReadOnlyDictionary<string, int>> { [Water] = new Dictionary<string, int> { ["_DEPTH"] = 1, ["_REFRACTION_DEPTH"] = 0, ["_RIPPLES"] = 1 } };
             failing = ShaderBudgets.Violations(water, null, noLeakTest);
-            // With _REFRACTION_DEPTH at its full budget: every effect on, 2 reflections x with or without _DEPTH.
-            Assert.That(failing, Has.Count.EqualTo(4), string.Join("\n", failing));
+            // With _REFRACTION_DEPTH at its full budget: every effect on, 2 reflections x with or without _DEPTH x _RIPPLES.
+            Assert.That(failing, Has.Count.EqualTo(8), string.Join("\n", failing));
             Assert.That(failing, Has.All.Contain("_REFRACTION_DEPTH"));
+            var noRipples = new Dictionary<string, IReadOnlyDictionary<string, int>> { [Water] = new Dictionary<string, int> { ["_DEPTH"] = 1, ["_REFRACTION_DEPTH"] = 1, ["_RIPPLES"] = 0 } };
+            failing = ShaderBudgets.Violations(water, null, noRipples);
+            // With _RIPPLES at its full budget: every effect on, 2 reflections x 3 refraction sources x with or without _DEPTH.
+            Assert.That(failing, Has.Count.EqualTo(12), string.Join("\n", failing));
+            Assert.That(failing, Has.All.Contain("_RIPPLES"));
             var otherShader = new Dictionary<string, IReadOnlyDictionary<string, int>> { [Caustics] = new Dictionary<string, int> { ["_DEPTH"] = 1, ["_REFRACTION_DEPTH"] = 1 } };
             // Then no tier adds to the water's 7: every variant above it fails.
             Assert.That(ShaderBudgets.Violations(water, null, otherShader), Has.Count.EqualTo(water.Count(v => WaterSamples(v.Keywords) > 7)).And.Count.GreaterThan(6));
@@ -151,7 +163,7 @@ namespace SailingPlus.ARWater.Tools.Tests.Shaders
         public void UnityPerMaterialIsIdenticalInEveryPassVariantAndStage()
         {
             var layouts = CbufferLayout.Compare(CompiledShaders.Run.Variants);
-            Assert.That(layouts.Select(l => l.ShaderName), Is.EquivalentTo(new[] { Water, Caustics, Background }));
+            Assert.That(layouts.Select(l => l.ShaderName), Is.EquivalentTo(new[] { Water, Caustics, Background, Ripples }));
             foreach (var l in layouts) Assert.That(l.Identical, l.ShaderName + ":\n" + string.Join("\n", l.Differences));
         }
 
@@ -164,7 +176,10 @@ namespace SailingPlus.ARWater.Tools.Tests.Shaders
                 var block = v.Fragment.DeclaredReflection.Block(CbufferLayout.MaterialBlock);
                 Assert.That(block, Is.Not.Null, shader.Name);
                 var properties = shader.Properties.Where(p => !p.IsTexture).Select(p => p.Name);
-                Assert.That(block.Members.Select(m => m.Name), Is.EquivalentTo(properties), shader.Name);
+                Assert.That(block.Members.Where(m => m.ArrayLength == 0).Select(m => m.Name), Is.EquivalentTo(properties), shader.Name);
+                // Arrays cannot be ShaderLab properties (Material.SetVectorArray sets them): only the ripples' sources.
+                Assert.That(block.Members.Where(m => m.ArrayLength > 0).Select(m => m.Name),
+                    Is.EquivalentTo(shader.Name == Ripples ? new[] { "_RippleSources" } : new string[0]), shader.Name);
             }
         }
 
@@ -186,6 +201,8 @@ namespace SailingPlus.ARWater.Tools.Tests.Shaders
             foreach (var v in CompiledShaders.Run.Variants.Where(c => c.Fragment.Stats.TextureSamples > 0))
             {
                 Assert.That(v.Fragment.Gles, Does.Contain("precision mediump float;"), v.ToString());
+                // The ripple simulation is float on purpose (RipplesStep.hlsl: neighbouring heights differ by little).
+                if (v.ShaderName == Ripples) continue;
                 Assert.That(v.Fragment.Stats.RelaxedPrecision, Is.GreaterThan(0), v + ": no RelaxedPrecision in the fragment SPIR-V");
             }
         }
@@ -296,7 +313,7 @@ namespace SailingPlus.ARWater.Tools.Tests.Shaders
             Assert.That(report, Does.Contain("frag-samples").And.Contain("frag-arith"));
             Assert.That(report, Does.Contain("UnityPerMaterial of " + Water + ": identical"));
             Assert.That(report, Does.Contain("texture-sample budgets").And.Contain(": ok"));
-            Assert.That(report, Does.Contain(Water + " <= 7 (+1 with _REFRACTION_DEPTH, +1 with _DEPTH)"));
+            Assert.That(report, Does.Contain(Water + " <= 7 (+1 with _REFRACTION_DEPTH, +1 with _DEPTH, +1 with _RIPPLES)"));
             Assert.That(CompiledShaders.Run.Variants.All(v => v.Fragment.Stats.Arithmetic > 0 || v.Fragment.Stats.TextureSamples == 0));
         }
     }

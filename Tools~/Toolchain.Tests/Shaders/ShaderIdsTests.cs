@@ -40,6 +40,21 @@ namespace SailingPlus.ARWater.Tools.Tests.Shaders
             return globals;
         }
 
+        // Arrays in a UnityPerMaterial CBUFFER (set with Material.SetVectorArray): ShaderLab has no array properties.
+        static HashSet<string> MaterialArrays()
+        {
+            var arrays = new HashSet<string>();
+            foreach (var v in CompiledShaders.Run.Variants)
+                foreach (var s in new[] { v.Vertex, v.Fragment })
+                {
+                    var block = s.DeclaredReflection.Block("UnityPerMaterial");
+                    if (block == null) continue;
+                    foreach (var m in block.Members)
+                        if (m.ArrayLength > 0) arrays.Add(m.Name);
+                }
+            return arrays;
+        }
+
         // Properties of other packages' shaders that the package reads: AR Foundation's camera background material.
         static readonly string[] ExternalProperties = { "_MainTex" };
 
@@ -51,6 +66,7 @@ namespace SailingPlus.ARWater.Tools.Tests.Shaders
             var known = new HashSet<string>(shaders.SelectMany(s => s.Properties).Select(p => p.Name));
             known.UnionWith(DeclaredGlobals());
             known.UnionWith(ExternalProperties);
+            known.UnionWith(MaterialArrays());
             var shaderKeywords = new HashSet<string>(shaders.SelectMany(s => s.AllPasses()).SelectMany(p => p.KeywordDirectives).SelectMany(d => d.Keywords()));
             Assert.That(ids.Where(id => !known.Contains(id)), Is.Empty, "IDs in ShaderIDs.cs that no shader declares");
             Assert.That(keywords.Where(k => !shaderKeywords.Contains(k)), Is.Empty, "keywords in ShaderIDs.cs that no shader has");

@@ -30,6 +30,7 @@ namespace SailingPlus.ARWater.Tools.Tests.Shaders
                 ["BackgroundPlane.shader"] = "Sailing+/AR Water/Background Plane",
                 ["Caustics.shader"] = "Sailing+/AR Water/Caustics",
                 ["Water.shader"] = "Sailing+/AR Water/Water",
+                ["WaterRipples.shader"] = "Hidden/Sailing+/AR Water/Ripples",
             }));
         }
 
@@ -136,9 +137,19 @@ namespace SailingPlus.ARWater.Tools.Tests.Shaders
                 foreach (var pass in shader.AllPasses())
                 {
                     Assert.That(pass.Tag("RenderPipeline"), Is.EqualTo("UniversalPipeline"), shader.Name);
-                    Assert.That(pass.Tag("LightMode"), Is.EqualTo("UniversalForward"), shader.Name);
+                    // The ripple simulation is only blitted (WaterRipples): no camera draws it, so no LightMode.
+                    Assert.That(pass.Tag("LightMode"), shader.FileStem == "WaterRipples" ? Is.Null : Is.EqualTo("UniversalForward"), shader.Name);
                     Assert.That(double.Parse(pass.Target, CultureInfo.InvariantCulture), Is.LessThanOrEqualTo(3.5), shader.Name + ": beyond OpenGL ES 3.0");
                 }
+            foreach (var pass in shaders["WaterRipples"].AllPasses())
+            {
+                Assert.That(pass.State("ZTest"), Is.EqualTo("Always"), "a blit over the whole state");
+                Assert.That(pass.State("ZWrite"), Is.EqualTo("Off"));
+                Assert.That(pass.State("Cull"), Is.EqualTo("Off"));
+                Assert.That(pass.State("Blend"), Is.Null, "each pass writes the whole state");
+            }
+            Assert.That(shaders["WaterRipples"].AllPasses().Select(p => p.Name), Is.EqualTo(new[] { "ARWaterRippleStep", "ARWaterRippleSources" }),
+                "WaterRipples blits pass 0 (step) and pass 1 (sources)");
             var water = shaders["Water"].AllPasses().Single();
             Assert.That(water.Tag("Queue"), Is.EqualTo("Transparent"));
             Assert.That(water.State("ZWrite"), Is.EqualTo("Off"));
@@ -162,15 +173,23 @@ namespace SailingPlus.ARWater.Tools.Tests.Shaders
                 ["Caustics"] = new[] { "_DISTORTION", "_CAUSTICS", "_CAUSTICSMODE_BAKED", "_CAUSTICSMODE_SUNMAP" },
                 ["BackgroundPlane"] = new string[0],
             };
+            // Set by a component, not a drawer: _RIPPLES while a WaterRipples simulates the water.
+            var featuresSetByCSharp = new Dictionary<string, string[]> { ["Water"] = new[] { "_RIPPLES" } };
             foreach (var shader in ShaderCompiler.LoadPackageShaders())
             {
+                if (shader.FileStem == "WaterRipples")
+                {
+                    Assert.That(shader.AllPasses().SelectMany(p => p.KeywordDirectives), Is.Empty, "the simulation has one variant per pass");
+                    continue;
+                }
                 var pass = shader.AllPasses().Single();
                 var features = pass.KeywordDirectives.Where(d => d.IsShaderFeature).ToList();
                 Assert.That(features.All(d => d.IsLocal && d.Directive.EndsWith("_fragment", StringComparison.Ordinal)), shader.Name + ": effects are shader_feature_local_fragment");
                 var featureKeywords = features.SelectMany(d => d.Keywords()).ToList();
                 var drawerKeywords = shader.Properties.SelectMany(p => p.DrawerKeywords()).ToList();
-                Assert.That(featureKeywords, Is.EquivalentTo(expected[shader.FileStem]), shader.Name);
-                Assert.That(drawerKeywords, Is.EquivalentTo(featureKeywords), shader.Name);
+                string[] byCSharp = featuresSetByCSharp.TryGetValue(shader.FileStem, out var k) ? k : new string[0];
+                Assert.That(featureKeywords, Is.EquivalentTo(expected[shader.FileStem].Concat(byCSharp)), shader.Name);
+                Assert.That(drawerKeywords, Is.EquivalentTo(featureKeywords.Except(byCSharp)), shader.Name);
             }
             // The keywords C# sets (no drawer): the refraction source (feed, or the opaque texture with the leak test) and the
             // depth tier, each always built.

@@ -28,15 +28,19 @@ namespace SailingPlus.ARWater.Tools.Tests.Shaders
             foreach (ReflectionMode reflection in Enum.GetValues(typeof(ReflectionMode)))
             foreach (bool depth in new[] { false, true })
             foreach (bool caustics in new[] { false, true })
+            foreach (bool ripples in new[] { false, true })
             {
                 var keywords = new WaterKeywords(distortion, refraction, refraction && feed, reflection, depth, refraction && !feed, caustics);
                 // _REFRACTION_FEED, _REFRACTION_DEPTH and _DEPTH are multi_compile: always built, so not in the collection.
-                string set = string.Join(" ", WaterKeywords.All
+                // _RIPPLES (WaterRipples, RipplesKeywords) goes on and off with the component, over any of the others.
+                var enabled = WaterKeywords.All
                     .Where(k => k != ShaderIDs.KeywordRefractionFeed && k != ShaderIDs.KeywordRefractionDepth && k != ShaderIDs.KeywordDepth && keywords.IsEnabled(k))
-                    .OrderBy(k => k, StringComparer.Ordinal));
-                Assert.That(water.Variants, Does.Contain(set), $"no variant '{set}' for {keywords.distortion}/{keywords.refraction}/{keywords.reflection}");
+                    .ToList();
+                if (ripples) enabled.Add(ShaderIDs.KeywordRipples);
+                string set = string.Join(" ", enabled.OrderBy(k => k, StringComparer.Ordinal));
+                Assert.That(water.Variants, Does.Contain(set), $"no variant '{set}' for {keywords.distortion}/{keywords.refraction}/{keywords.reflection}/ripples {ripples}");
             }
-            Assert.That(water.Variants, Has.Count.EqualTo(24));
+            Assert.That(water.Variants, Has.Count.EqualTo(48));
         }
 
         [Test]

@@ -19,7 +19,7 @@ namespace SailingPlus.ARWater.Tools.Tests.Unity
         public static IEnumerable<TestCaseData> Materials()
         {
             yield return new TestCaseData("Materials/ARWater_Water.mat", "Shaders/Water.shader",
-                new Dictionary<string, string> { ["_FlowMap"] = "Textures/FlowMap.png", ["_NormalMap"] = "Textures/WaterNormal.png", ["_CausticsMap"] = "Textures/Caustics.png", ["_ReflectionTex"] = null })
+                new Dictionary<string, string> { ["_FlowMap"] = "Textures/FlowMap.png", ["_NormalMap"] = "Textures/WaterNormal.png", ["_CausticsMap"] = "Textures/Caustics.png", ["_ReflectionTex"] = null, ["_RippleTex"] = null })
                 .SetName("Water");
             yield return new TestCaseData("Materials/ARWater_Caustics.mat", "Shaders/Caustics.shader",
                 new Dictionary<string, string> { ["_FlowMap"] = "Textures/FlowMap.png", ["_NormalMap"] = "Textures/WaterNormal.png", ["_CausticsMap"] = "Textures/Caustics.png", ["_SunMap"] = "Textures/CausticsSun.png" })

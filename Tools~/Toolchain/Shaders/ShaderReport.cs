@@ -17,13 +17,15 @@ namespace SailingPlus.ARWater.Tools.Shaders
             ["Sailing+/AR Water/Water"] = 7,          // flow map 1, normal map 2, caustic map 2, refraction 1, reflection 1
             ["Sailing+/AR Water/Caustics"] = 4,       // sun-map mode: flow map 1, normal map 2, sun map 1 (baked: 3)
             ["Sailing+/AR Water/Background Plane"] = 1,
+            ["Hidden/Sailing+/AR Water/Ripples"] = 5,   // the step: the cell and its 4 neighbours (Load); the sources: the cell
         };
 
         // Per shader: the keywords of optional tiers and the samples each may add to FragmentSamples.
         public static readonly IReadOnlyDictionary<string, IReadOnlyDictionary<string, int>> TierSamples = new Dictionary<string, IReadOnlyDictionary<string, int>>
         {
             // URP's depth texture: at the refracted UV (no leaks), at the fragment (the depth tier)
-            ["Sailing+/AR Water/Water"] = new Dictionary<string, int> { ["_REFRACTION_DEPTH"] = 1, ["_DEPTH"] = 1 },
+            // and the ripple simulation's state (_RIPPLES, WaterRipples)
+            ["Sailing+/AR Water/Water"] = new Dictionary<string, int> { ["_REFRACTION_DEPTH"] = 1, ["_DEPTH"] = 1, ["_RIPPLES"] = 1 },
         };
 
         // The budget of one variant: its shader's, plus the samples of every optional tier it has on.
@@ -57,7 +59,7 @@ namespace SailingPlus.ARWater.Tools.Shaders
             return violations;
         }
 
-        // "Water <= 7 (+1 with _REFRACTION_DEPTH, +1 with _DEPTH)" for the report.
+        // "Water <= 7 (+1 with _REFRACTION_DEPTH, +1 with _DEPTH, +1 with _RIPPLES)" for the report.
         public static string Describe(string shader, int budget)
         {
             string text = $"{shader} <= {budget}";
