@@ -25,8 +25,8 @@ namespace SailingPlus.ARWater
         [SerializeField, Range(1, MaximumSubSteps), Tooltip("Wave-equation steps per simulation step: more let faster waves stay stable (the limit grows with them), at one pass each.")]
         int _subSteps = 2;
 
-        [SerializeField, Min(0f), Tooltip("How much the ripples tilt the water's normal: 1 is the true slope of the simulated surface.")]
-        float _strength = 1f;
+        [SerializeField, Min(0f), Tooltip("How much the ripples tilt the water's normal: 1 is the true slope of the simulated surface; the default 15 steepens them: the grid's waves are centimetres long and millimetres high, and would barely tilt the light.")]
+        float _strength = 15f;
 
         [SerializeField, Min(0.001f), Tooltip("Radius of the ring a tap drops (Drop without a radius), world units.")]
         float _dropRadius = 0.02f;

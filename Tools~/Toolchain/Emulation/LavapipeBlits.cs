@@ -14,8 +14,8 @@ namespace SailingPlus.ARWater.Tools.Emulation
     // a package material (its .shader compiled by the toolchain), into a GPU image per RenderTexture (RGBA16F, or RGBA8
     // for 8-bit formats). Blit as Unity documents it: the source is bound as _MainTex, the material's pass (all passes in
     // turn for -1) draws a quad over the whole target with the ortho matrices of GL.LoadOrtho (positions 0..1). The
-    // material's values are read when the buffer executes, as Graphics.ExecuteCommandBuffer does. What the package
-    // blits without a material (none today) is not modelled and throws.
+    // material's values are read when the buffer executes, as Graphics.ExecuteCommandBuffer does. A blit with another
+    // package's material (AR Foundation's camera background) is not modelled: its target is left as it was (Unmodelled).
     public sealed class LavapipeBlits : Gpu.IExecutor, IDisposable
     {
         readonly GpuContext _gpu;
@@ -27,8 +27,9 @@ namespace SailingPlus.ARWater.Tools.Emulation
         readonly List<GpuTexture> _images = new List<GpuTexture>();
         static IReadOnlyList<ShaderLabShader> s_Shaders;
 
-        // Blits run so far (each pass of a -1 blit counts).
+        // Blits run so far (each pass of a -1 blit counts), and blits left alone (no package shader).
         public int BlitCount { get; private set; }
+        public int Unmodelled { get; private set; }
 
         LavapipeBlits(GpuContext gpu)
         {
@@ -47,6 +48,27 @@ namespace SailingPlus.ARWater.Tools.Emulation
             var blits = new LavapipeBlits(gpu);
             Gpu.executor = blits;
             return blits;
+        }
+
+        // An executor on a renderer's device, installed only inside Use() (the preview's frames with ripples).
+        public static LavapipeBlits Create(GpuContext gpu) => new LavapipeBlits(gpu ?? throw new ArgumentNullException(nameof(gpu)));
+
+        public IDisposable Use()
+        {
+            Gpu.IExecutor saved = Gpu.executor;
+            Gpu.executor = this;
+            return new Scope(() => Gpu.executor = saved);
+        }
+
+        sealed class Scope : IDisposable
+        {
+            Action _end;
+            public Scope(Action end) => _end = end;
+            public void Dispose()
+            {
+                _end?.Invoke();
+                _end = null;
+            }
         }
 
         // What the GPU holds for a render texture (zeros for one never drawn), rows from v = 0, RGBA floats.
@@ -101,8 +123,12 @@ namespace SailingPlus.ARWater.Tools.Emulation
 
         void Blit(CommandList cmd, GpuCommand c)
         {
-            if (c.material == null || !(c.target is RenderTexture target)) throw new NotSupportedException("Only a Blit with a material into a RenderTexture is modelled.");
-            ShaderLabShader shader = FindShader(c.material.shader);
+            ShaderLabShader shader = c.material != null ? FindShader(c.material.shader) : null;
+            if (shader == null || !(c.target is RenderTexture target))
+            {
+                Unmodelled++;
+                return;
+            }
             var passes = shader.AllPasses().ToList();
             IEnumerable<int> indices = c.pass >= 0 ? new[] { c.pass } : Enumerable.Range(0, passes.Count);
             GpuTexture source = c.source is RenderTexture rt ? Image(rt) : _black;
@@ -122,7 +148,7 @@ namespace SailingPlus.ARWater.Tools.Emulation
         {
             s_Shaders ??= ShaderCompiler.LoadPackageShaders();
             string name = shader != null ? shader.name : null;
-            return s_Shaders.FirstOrDefault(s => s.Name == name) ?? throw new NotSupportedException($"no package shader named '{name}' to blit with");
+            return s_Shaders.FirstOrDefault(s => s.Name == name);
         }
 
         (GraphicsPipeline, CompiledVariant) Pipeline(ShaderLabShader shader, ShaderLabPass pass, UMaterial material, Vulkan.TextureFormat format)

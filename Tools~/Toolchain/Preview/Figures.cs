@@ -1,5 +1,6 @@
 using System;
 using System.Collections.Generic;
+using UnityEngine;
 
 namespace SailingPlus.ARWater.Tools.Preview
 {
@@ -18,6 +19,17 @@ namespace SailingPlus.ARWater.Tools.Preview
     {
         // Every still renders the package as it ships (the .shader defaults and the components' defaults); a shot
         // only chooses the pose and which effects are on, as WaterSurface's toggles would.
+        // The ripples still and animation: the white boat ("boat 1") sails at 0.35 m/s (faster than the 0.25 m/s waves: a V wake) to its place, arriving at 2.5 s,
+        // and a tap drops a ring near the water's front edge at 0.8 s (10 mm): at 2.5 s the ring has met the edges.
+        public const double RipplesTime = 2.5;
+
+        public static void Ripples(FrameSettings s)
+        {
+            s.Time = Math.Max(s.Time, RipplesTime);
+            s.Ripples = new RippleHistory { Boat = "boat 1", Velocity = Quaternion.Euler(0f, 35f, 0f) * new Vector3(0f, 0f, 0.35f), Arrives = RipplesTime };
+            s.Ripples.Drops.Add((0.8, new Vector3(0.15f, 0f, -0.3f), 10f));
+        }
+
         public static IReadOnlyList<Shot> Stills(FrameSettings template)
         {
             var shots = new List<Shot>();
@@ -80,6 +92,7 @@ namespace SailingPlus.ARWater.Tools.Preview
                 s.Effects.Reflection = ReflectionMode.Analytic;
                 s.Effects.Caustics = false;
             });
+            Add("ripples", "Ripples (WaterRipples): the white boat's wake and the ring of a tap, every effect on", Ripples);
             Add("pose_close", "Close to the water (every effect)", s => s.Pose = CameraPath.Close);
             Add("pose_far", "Far from the water (every effect)", s => s.Pose = CameraPath.Far);
             Add("pose_down", "Looking down (every effect): the reflected background shows what lies under the camera", s => s.Pose = CameraPath.Down);

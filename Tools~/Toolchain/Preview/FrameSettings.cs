@@ -87,6 +87,25 @@ namespace SailingPlus.ARWater.Tools.Preview
         HardOutline,              // _OutlineFade forced to 0: the water ends in a hard edge
     }
 
+    // What made the ripples of a frame: one of the scene's boats (a RippleSource at its waterline) sailing in a straight
+    // line at Velocity, at its placement at time Arrives, and drops (WaterRipples.Drop: the sample's taps).
+    public sealed class RippleHistory
+    {
+        public string Boat = "boat 1";
+        public Vector3 Velocity;
+        public double Arrives;
+        public readonly List<(double time, Vector3 point, float height)> Drops = new List<(double, Vector3, float)>();
+
+        public Vector3 Offset(double time) => Velocity * (float)(time - Arrives);
+
+        public RippleHistory Clone()
+        {
+            var c = new RippleHistory { Boat = Boat, Velocity = Velocity, Arrives = Arrives };
+            c.Drops.AddRange(Drops);
+            return c;
+        }
+    }
+
     // Everything one preview frame depends on. Defaults are the package's component defaults (WaterSurface,
     // PlanarReflection, CausticsPlane, ARCameraFeed, BackgroundPlane) and URP's asset defaults.
     public sealed class FrameSettings
@@ -125,6 +144,9 @@ namespace SailingPlus.ARWater.Tools.Preview
         public float SensorNoise = 0.012f;
         public Captures Capture = Captures.Frame;
         public PlantedFault Fault = PlantedFault.None;
+        // A WaterRipples on the water and what disturbed it since time 0 (the frame then replays that history); null:
+        // none, as the package's prefab has (every golden image).
+        public RippleHistory Ripples;
 
         public FrameSettings Clone()
         {
@@ -133,6 +155,7 @@ namespace SailingPlus.ARWater.Tools.Preview
             c.Effects = Effects.Clone();
             c.Water = new Dictionary<string, float[]>(Water, StringComparer.Ordinal);
             c.Caustics = new Dictionary<string, float[]>(Caustics, StringComparer.Ordinal);
+            c.Ripples = Ripples?.Clone();
             return c;
         }
 

@@ -41,6 +41,8 @@ namespace SailingPlus.ARWater.Tools.Preview
         public Pose BackgroundPose;              // the background plane as BackgroundPlane placed it for that camera
         public Vector2 BackgroundSize;
         public CameraFeedReaders FeedReaders;    // what reported reading the camera feed while the cameras rendered
+        public RenderTexture RippleTexture;      // WaterRipples.texture (FrameSettings.Ripples), drawn on lavapipe by LavapipeBlits
+        public Vector3 BoatOffset;               // how far the ripples' boat is from its placement at the frame's time
         public readonly List<string> Log = new List<string>();
 
         sealed class Recorder : RenderLoop.ICameraRenderer
@@ -66,8 +68,9 @@ namespace SailingPlus.ARWater.Tools.Preview
         static AssetLoader Loader => s_Loader ??= EmulatedPackage.NewLoader();
 
         public static PackageFrame Play(FrameSettings s, UnityCamera phone, Vector3 waterCentre, Vector2 waterSize, bool depthTexture,
-            ShaderPass waterPass, ShaderPass causticsPass)
+            ShaderPass waterPass, ShaderPass causticsPass, LavapipeBlits blits = null, Vector3 boatPlacement = default)
         {
+            if (s.Ripples != null && blits == null) throw new ArgumentException("ripples need LavapipeBlits to run their shader", nameof(blits));
             var frame = new PackageFrame();
             var recorder = new Recorder();
             Action<LogType, string, Object> log = (type, message, context) => frame.Log.Add(type + ": " + message);
@@ -97,16 +100,52 @@ namespace SailingPlus.ARWater.Tools.Preview
                 // The preview stands in for ARWaterDepth here: the level it would publish for this camera.
                 EnvironmentDepth.Publish(cameraObject, camera, s.EnvironmentDepth);
 
+                WaterRipples ripples = null;
+                GameObject boat = null;
+                if (s.Ripples != null)
+                {
+                    ripples = waterObject.AddComponent<WaterRipples>();
+                    ripples.shader = Loader.LoadAsset<Shader>("Shaders/WaterRipples.shader");
+                    boat = new GameObject("Ripples boat", typeof(RippleSource));
+                }
                 waterObject.SetActive(true);
                 RenderLoop.cameraRenderer = recorder;
-                // Two frames: the components start and register, then the frame at the settings' time (exactly, in
-                // double: the water clock reads Time.timeAsDouble).
-                PlayerLoop.time = Math.Max(0.0, s.Time - 2.0 * Step);
-                PlayerLoop.Frame(Step);
-                recorder.Cameras.Clear();
-                PlayerLoop.time = s.Time - Step;
-                int rendered = Time.frameCount + 1;
-                PlayerLoop.Frame(Step);
+                int rendered;
+                if (s.Ripples == null)
+                {
+                    // Two frames: the components start and register, then the frame at the settings' time (exactly, in
+                    // double: the water clock reads Time.timeAsDouble).
+                    PlayerLoop.time = Math.Max(0.0, s.Time - 2.0 * Step);
+                    PlayerLoop.Frame(Step);
+                    recorder.Cameras.Clear();
+                    PlayerLoop.time = s.Time - Step;
+                    rendered = Time.frameCount + 1;
+                    PlayerLoop.Frame(Step);
+                }
+                else
+                {
+                    // The history from time 0 at 30 fps, its command buffers run on lavapipe: the boat moves before each
+                    // frame (its RippleSource measures the move in Update), drops are made between frames, as a tap's.
+                    using (blits.Use())
+                    {
+                        int frames = Math.Max(2, (int)Math.Round(s.Time / Step));
+                        int dropped = 0;
+                        PlayerLoop.time = s.Time - frames * Step;
+                        for (int f = 0; f < frames; f++)
+                        {
+                            double at = PlayerLoop.time + Step;
+                            boat.transform.position = boatPlacement + s.Ripples.Offset(at);
+                            for (; dropped < s.Ripples.Drops.Count && s.Ripples.Drops[dropped].time <= at; dropped++)
+                                ripples.Drop(s.Ripples.Drops[dropped].point, s.Ripples.Drops[dropped].height);
+                            if (f == frames - 1) recorder.Cameras.Clear();
+                            PlayerLoop.Frame(Step);
+                        }
+                        rendered = Time.frameCount;
+                        PlayerLoop.time = s.Time;
+                    }
+                    frame.RippleTexture = ripples.texture;
+                    frame.BoatOffset = s.Ripples.Offset(s.Time);
+                }
 
                 var water = waterObject.GetComponent<WaterSurface>();
                 var reflection = waterObject.GetComponent<PlanarReflection>();

@@ -107,6 +107,25 @@ namespace SailingPlus.ARWater.Tools.Preview
                     Progress(++index, count, "camera_image.png + camera_depth_mm.png", s, result);
                 }
 
+                // The ripples' animation: the white boat crossing the water with its wake (Figures.Ripples), 2 s at 12 fps.
+                if (shots.Any(s => s.Name == "ripples"))
+                {
+                    var ripples = shots.First(s => s.Name == "ripples");
+                    var images = new List<Image>();
+                    const int wakeFrames = 24;
+                    for (int i = 0; i < wakeFrames; i++)
+                    {
+                        var s = ripples.Settings.Clone();
+                        s.Time = Figures.RipplesTime - 2.0 + (i + 1) / 12.0;
+                        var result = renderer.Render(s);
+                        images.Add(result.Frame);
+                        Progress(index, count, $"ripples_wake.png frame {i + 1}/{wakeFrames}", s, result);
+                    }
+                    string file = Path.Combine(o.Out, "ripples_wake.png");
+                    Apng.Write(file, images, 1, 12, PngFormat.Rgb8);
+                    written.Add(file);
+                }
+
                 if (frames > 0)
                 {
                     var images = new List<Image>();

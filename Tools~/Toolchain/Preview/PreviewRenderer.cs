@@ -3,6 +3,7 @@ using System.Collections.Generic;
 using System.Diagnostics;
 using System.IO;
 using System.Linq;
+using SailingPlus.ARWater.Tools.Emulation;
 using SailingPlus.ARWater.Tools.Images;
 using SailingPlus.ARWater.Tools.Preview.Scene;
 using SailingPlus.ARWater.Tools.Shaders;
@@ -64,6 +65,8 @@ namespace SailingPlus.ARWater.Tools.Preview
         readonly MeshData _waterMesh, _causticsMesh, _backgroundPlaneMesh;
         readonly Dictionary<Renderable, Dictionary<string, GpuTexture>> _itemTextures = new Dictionary<Renderable, Dictionary<string, GpuTexture>>();
         Targets _targets;
+        // Runs WaterRipples' command buffers on this device while a frame with ripples plays (FrameSettings.Ripples).
+        LavapipeBlits _blits;
 
         public PreviewScene Scene { get; }
 
@@ -136,8 +139,13 @@ namespace SailingPlus.ARWater.Tools.Preview
             var camera = new UnityCamera(pose.Position, pose.Rotation, projection, pose.Near, pose.Far, w, h);
             result.Camera = camera;
             // The package's components decide the frame (materials, keywords, the mirror, the background plane).
+            Vector3 boatPlacement = settings.Ripples != null ? Scene.Boats.Single(b => b.Group == settings.Ripples.Boat).Position : default;
+            if (settings.Ripples != null) _blits ??= LavapipeBlits.Create(_gpu);
             var package = PackageFrame.Play(settings, camera, Scene.WaterCentre, Scene.WaterSize,
-                settings.EnvironmentDepth == EnvironmentDepthLevel.DepthTexture || RefractionDepth(settings), _waterPass, _causticsPass);
+                settings.EnvironmentDepth == EnvironmentDepthLevel.DepthTexture || RefractionDepth(settings), _waterPass, _causticsPass, _blits, boatPlacement);
+            // The ripples' boat where its RippleSource was at the frame's time.
+            Matrix4x4 Placed(Renderable item) => settings.Ripples != null && item.Group == settings.Ripples.Boat
+                ? Matrix4x4.Translate(package.BoatOffset) * item.ObjectToWorld : item.ObjectToWorld;
             result.PackageLog = package.Log;
             var backgroundQuad = new BackgroundQuad(package.BackgroundPose, package.BackgroundSize);
             var globals = Globals();
@@ -197,6 +205,8 @@ namespace SailingPlus.ARWater.Tools.Preview
             globalTextures["_ARWaterCameraFeedTex"] = _targets.Feed;
 
             var water = WaterMaterial(settings, package);
+            // WaterRipples' state as its shader left it on this device (the material's _RIPPLES came from the component).
+            if (package.RippleTexture != null) water.SetTexture("_RippleTex", _blits.Image(package.RippleTexture));
             // The water's part of this camera's view, which is all of the reflection texture the water samples
             // (ScreenBounds; the bench compares it with what the reflection pass draws).
             {
@@ -220,7 +230,7 @@ namespace SailingPlus.ARWater.Tools.Preview
                         BeginCameraPass(cmd, _targets.Reflection, _targets.ReflectionDepth,
                             settings.Fault == PlantedFault.ReflectionAlphaIgnored ? new NVector4(0f, 0f, 0f, 1f) : NVector4.Zero, 0f);
                         if (settings.Effects.VirtualObjects)
-                            foreach (var item in Scene.Virtual.Where(i => Visible(settings, i))) Draw(cmd, item.Material, Mesh(item.Mesh), item.ObjectToWorld, mirror, globals, globalTextures, null);
+                            foreach (var item in Scene.Virtual.Where(i => Visible(settings, i))) Draw(cmd, item.Material, Mesh(item.Mesh), Placed(item), mirror, globals, globalTextures, null);
                         var plane = new Material(_backgroundPlanePass);
                         var quad = Matrix4x4.TRS(backgroundQuad.Pose.position, backgroundQuad.Pose.rotation, new Vector3(backgroundQuad.Size.x, backgroundQuad.Size.y, 1f));
                         Draw(cmd, plane, Mesh(_backgroundPlaneMesh), quad, mirror, globals, globalTextures, null);
@@ -245,7 +255,7 @@ namespace SailingPlus.ARWater.Tools.Preview
                 if (depthLevel != EnvironmentDepthLevel.None) background.SetTexture("_EnvironmentDepth", _targets.EnvironmentDepth);
                 DrawFullScreen(cmd, background, camera, globals, globalTextures);
                 if (settings.Effects.VirtualObjects)
-                    foreach (var item in Scene.Virtual.Where(i => Visible(settings, i)).OrderBy(i => i.Material.Queue)) Draw(cmd, item.Material, Mesh(item.Mesh), item.ObjectToWorld, camera, globals, globalTextures, null);
+                    foreach (var item in Scene.Virtual.Where(i => Visible(settings, i)).OrderBy(i => i.Material.Queue)) Draw(cmd, item.Material, Mesh(item.Mesh), Placed(item), camera, globals, globalTextures, null);
                 if (package.CausticsPlaneDrawn)
                     Draw(cmd, caustics, Mesh(_causticsMesh), package.CausticsTransform, camera, globals, globalTextures, null,
                         settings.Fault == PlantedFault.CausticsOpaque ? BlendMode.Opaque : (BlendMode?)null);
@@ -810,6 +820,7 @@ namespace SailingPlus.ARWater.Tools.Preview
 
         public void Dispose()
         {
+            _blits?.Dispose();
             _targets?.Dispose();
             foreach (var p in _pipelines.Values) p.Pipeline.Dispose();
             foreach (var m in _meshes.Values) m.Dispose();
