@@ -52,6 +52,7 @@ namespace SailingPlus.ARWater
         // Ripple simulation material (WaterRipples.shader).
         public static readonly int RippleCoefficients = Shader.PropertyToID("_RippleCoefficients");
         public static readonly int RippleSlopeScale = Shader.PropertyToID("_RippleSlopeScale");
+        public static readonly int RippleGrid = Shader.PropertyToID("_RippleGrid");
         public static readonly int RippleSources = Shader.PropertyToID("_RippleSources");
 
         // Background plane material.

@@ -10,6 +10,8 @@ Shader "Hidden/Sailing+/AR Water/Ripples"
         [HideInInspector] _MainTex("State", 2D) = "black" {}
         // Written by C# (RippleSimulation.Coefficients): kx, kz, damping per step inside, damping per step on the edge cells.
         [HideInInspector] _RippleCoefficients("Coefficients", Vector) = (0, 0, 0, 0)
+        // Written by C# (WaterRipples): the grid's cells across x and y (xy), the state texture's size.
+        [HideInInspector] _RippleGrid("Grid (cells)", Vector) = (8, 8, 0, 0)
         // Written by C#: the slope per cell difference in x and z (strength / (1000 * cell size)): heights are millimetres.
         [HideInInspector] _RippleSlopeScale("Slope Scale", Vector) = (0, 0, 0, 0)
     }

@@ -12,6 +12,7 @@
 CBUFFER_START(UnityPerMaterial)
     float4 _RippleCoefficients;
     float4 _RippleSlopeScale;
+    float4 _RippleGrid;
     // Per source: centre (cells, x and y), radius (cells), height added at the centre (millimetres).
     float4 _RippleSources[ARWATER_RIPPLE_SOURCES_PER_PASS];
 CBUFFER_END

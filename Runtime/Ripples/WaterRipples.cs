@@ -242,6 +242,7 @@ namespace SailingPlus.ARWater
 
             float stepLength = 1f / (_simulationRate * _subSteps);
             _coefficients = RippleSimulation.Coefficients(_waveSpeed, _damping, _edgeLoss, stepLength, _cellWorld);
+            _material.SetVector(ShaderIDs.RippleGrid, new Vector4(_resolution.x, _resolution.y, 0f, 0f));
             _material.SetVector(ShaderIDs.RippleCoefficients, new Vector4(_coefficients.kx, _coefficients.kz, _coefficients.damping, _coefficients.edgeDamping));
             // Heights are millimetres, the slope per metre: a cell difference over 1000 cell widths.
             _material.SetVector(ShaderIDs.RippleSlopeScale, new Vector4(_strength / (1000f * _cellWorld.x), _strength / (1000f * _cellWorld.y), 0f, 0f));

@@ -10,7 +10,8 @@ namespace SailingPlus.ARWater.Samples.ARWaterDemo
 {
     // Tap a detected horizontal plane to move the target there. A tap is a touch the Input System recognises
     // as one (short, without moving far) in a gesture that never had a second finger, so ending a pinch
-    // does not move the target.
+    // does not move the target. Once placed, a tap on the water itself drops a ring where the target has a
+    // WaterRipples (WaterRipples.Drop), and a tap beside it moves it.
     public sealed partial class TapToPlace : MonoBehaviour
     {
         const string HintNoRaycastManager = "Tap To Place needs an AR Raycast Manager (on the XR Origin).";
@@ -24,6 +25,9 @@ namespace SailingPlus.ARWater.Samples.ARWaterDemo
         const string HintPlaced = "Tap to move the water, pinch to resize it.";
 
         enum TapResult { None, Missed, NotHorizontal }
+
+        // The ring a tap on the water drops: millimetres at its centre.
+        const float TapRingHeight = 4f;
 
         // Reused for every raycast: Raycast replaces its contents.
         readonly List<ARRaycastHit> _hits = new List<ARRaycastHit>(8);
@@ -81,6 +85,13 @@ namespace SailingPlus.ARWater.Samples.ARWaterDemo
             }
             // Closest hit first. Vertical and tilted planes are skipped: water needs a level surface.
             Pose pose = _hits[0].pose;
+            // A tap on the placed water makes a ring (false when the point is beside the water or ripples are off).
+            if (_placed && _target.gameObject.activeInHierarchy && _target.TryGetComponent(out WaterRipples ripples)
+                && ripples.Drop(pose.position, TapRingHeight))
+            {
+                _lastTap = TapResult.None;
+                return;
+            }
             if (!GestureMath.IsHorizontalSurface(pose.up, _raycastManager.transform.up, _maxTiltDegrees))
             {
                 _lastTap = TapResult.NotHorizontal;
