@@ -36,6 +36,21 @@ namespace SailingPlus.ARWater.Tools.Tests.Bench
             Assert.That(copy.Ms, Is.EqualTo(1.0).Within(1e-9));
         }
 
+        // WaterRipples' passes: every cell of the grid per pass, its RGBA16F state read and written once per pass.
+        [Test]
+        public void TheRipplePassesShadeEveryCellOncePerPass()
+        {
+            var step = Stats(75, 60, 5, 16);      // texture-bound: 5 x 16 = 80 against 60
+            var sources = Stats(269, 241, 1, 16);
+            var passes = AdrenoEstimate.Ripples(step, sources, 256 * 256, 4, 1).ToList();
+            Assert.That(passes.Select(p => p.Pass), Is.EqualTo(new[] { "ripple steps x4", "ripple sources x1" }));
+            Assert.That(passes[0].Fragments, Is.EqualTo(4L * 256 * 256));
+            Assert.That(passes[0].CyclesPerFragment, Is.EqualTo(80.0));
+            Assert.That(passes[0].Bytes, Is.EqualTo(4 * 2.0 * 256 * 256 * AdrenoEstimate.RippleStateBytes));
+            Assert.That(passes[1].CyclesPerFragment, Is.EqualTo(241.0));
+            Assert.That(AdrenoEstimate.Ripples(step, sources, 256 * 256, 2, 0).Select(p => p.Pass), Is.EqualTo(new[] { "ripple steps x2" }), "no sources: no Sources pass");
+        }
+
         [Test]
         public void ThePassesFollowWhatTheConfigurationRuns()
         {

@@ -22,6 +22,7 @@ namespace SailingPlus.ARWater.Tools.Tests.Bench
             ["refr-refl"] = (new[] { "_REFRACTION", "_REFLECTION_PLANAR", "_REFRACTION_DEPTH" }, null, true),
             ["refr-refl-dist"] = (new[] { "_DISTORTION", "_REFRACTION", "_REFLECTION_PLANAR", "_REFRACTION_DEPTH" }, null, true),
             ["depth"] = (new[] { "_DISTORTION", "_REFRACTION", "_REFLECTION_PLANAR", "_CAUSTICS", "_REFRACTION_DEPTH", "_DEPTH" }, null, true),
+            ["ripples"] = (new[] { "_DISTORTION", "_REFRACTION", "_REFLECTION_PLANAR", "_CAUSTICS", "_REFRACTION_DEPTH", "_RIPPLES" }, null, true),
         };
 
         [Test]
@@ -104,6 +105,27 @@ namespace SailingPlus.ARWater.Tools.Tests.Bench
             Assert.That(depth.EffectsText, Is.EqualTo(all.EffectsText + " + depth tier"));
             Assert.That(depth.PaperRow, Is.Null, "not in the paper");
             Assert.That(PerformanceMarkdown.ConfigurationTable(new BenchResult()), Does.Contain("(added: the depth tier)"));
+        }
+
+        // The ripples are the full stack with WaterRipples: _RIPPLES on the water, and its two simulation passes drawn.
+        [Test]
+        public void TheRipplesConfigurationIsTheFullStackWithTheSimulationAndTheWatersOneMoreSample()
+        {
+            var all = BenchConfiguration.Find("all");
+            var ripples = BenchConfiguration.Find("ripples");
+            Assert.That(BenchConfiguration.All.Where(c => c.Ripples).Select(c => c.Id), Is.EqualTo(new[] { "ripples" }), "the only one");
+            Assert.That(ripples.WaterKeywords.Except(all.WaterKeywords), Is.EqualTo(new[] { "_RIPPLES" }));
+            Assert.That(all.WaterKeywords.Except(ripples.WaterKeywords), Is.Empty);
+            Assert.That(ripples.EffectsText, Is.EqualTo(all.EffectsText + " + ripples"));
+            var roles = ShaderCosts.ShadersOf(ripples).Select(s => (s.role, s.shader, s.pass)).ToList();
+            Assert.That(roles, Does.Contain((ShaderCosts.RippleStepRole, "WaterRipples", "ARWaterRippleStep")));
+            Assert.That(roles, Does.Contain((ShaderCosts.RippleSourcesRole, "WaterRipples", "ARWaterRippleSources")));
+            Assert.That(ShaderCosts.ShadersOf(all).Any(s => s.shader == "WaterRipples"), Is.False);
+            var costs = ShaderCosts.Measure(new[] { ripples }, null);
+            Assert.That(costs.Single(s => s.Role == ShaderCosts.WaterRole).Spirv.TextureSamples, Is.EqualTo(9), "the full stack's 8 and the ripples' state");
+            Assert.That(costs.Single(s => s.Role == ShaderCosts.RippleStepRole).Spirv.TextureSamples, Is.EqualTo(5), "the cell and its 4 neighbours");
+            Assert.That(FrameBench.SettingsOf(ripples, 64, 128, 0.5).Ripples, Is.Not.Null);
+            Assert.That(FrameBench.SettingsOf(all, 64, 128, 0.5).Ripples, Is.Null);
         }
 
         [Test]

@@ -103,6 +103,18 @@ namespace SailingPlus.ARWater.Tools.Bench
             return passes;
         }
 
+        // WaterRipples' passes of one frame: each shades every cell of the grid and reads and writes its RGBA16F state
+        // once (the neighbours' reads hit the texture cache).
+        public const int RippleStateBytes = 8;
+
+        public static IEnumerable<PassEstimate> Ripples(AdrenoStats step, AdrenoStats sources, long cells, int stepPasses, int sourcePasses)
+        {
+            if (stepPasses > 0)
+                yield return new PassEstimate { Pass = $"ripple steps x{stepPasses}", Fragments = cells * stepPasses, CyclesPerFragment = Cycles(step), Bytes = 2.0 * cells * RippleStateBytes * stepPasses };
+            if (sourcePasses > 0)
+                yield return new PassEstimate { Pass = $"ripple sources x{sourcePasses}", Fragments = cells * sourcePasses, CyclesPerFragment = Cycles(sources), Bytes = 2.0 * cells * RippleStateBytes * sourcePasses };
+        }
+
         static double Cycles(AdrenoStats s)
         {
             double c = CyclesPerFragment(s);

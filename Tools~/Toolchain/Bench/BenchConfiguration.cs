@@ -28,10 +28,13 @@ namespace SailingPlus.ARWater.Tools.Bench
         // The optional depth tier (not in the paper): a phone whose depth reaches URP's depth texture (ARWaterDepth's
         // DepthTexture level): _DEPTH on the water, the depth texture copied after the opaques.
         public bool Depth { get; }
+        // A WaterRipples on the water (not in the paper): its simulation passes each frame and the water's _RIPPLES sample.
+        public bool Ripples { get; }
 
         public BenchConfiguration(string id, string label, string paperRow, bool supplementary,
-            bool distortion, bool refraction, ReflectionMode reflection, bool caustics, bool depth = false)
+            bool distortion, bool refraction, ReflectionMode reflection, bool caustics, bool depth = false, bool ripples = false)
         {
+            Ripples = ripples;
             Id = id;
             Label = label;
             PaperRow = paperRow;
@@ -60,7 +63,10 @@ namespace SailingPlus.ARWater.Tools.Bench
                 var keywords = SailingPlus.ARWater.WaterKeywords.For(Effects, RefractionSource.OpaqueTexture,
                     Depth ? EnvironmentDepthLevel.DepthTexture : EnvironmentDepthLevel.None, depthTexture: true,
                     CausticsOnPlane ? CausticsTarget.Plane : CausticsTarget.Water);
-                return SailingPlus.ARWater.WaterKeywords.All.Where(keywords.IsEnabled).ToList();
+                var list = SailingPlus.ARWater.WaterKeywords.All.Where(keywords.IsEnabled).ToList();
+                // WaterRipples' rule (RipplesKeywords): on while it simulates.
+                if (RipplesKeywords.Ripples(Ripples, Ripples ? UnityEngine.Texture2D.blackTexture : null)) list.Add(ShaderIDs.KeywordRipples);
+                return list;
             }
         }
 
@@ -94,6 +100,7 @@ namespace SailingPlus.ARWater.Tools.Bench
                 if (Reflection != ReflectionMode.Off) on.Add(Reflection.ToString().ToLowerInvariant() + " reflection");
                 if (Caustics) on.Add("caustics");
                 if (Depth) on.Add("depth tier");
+                if (Ripples) on.Add("ripples");
                 return on.Count == 0 ? "no effects" : string.Join(" + ", on);
             }
         }
@@ -119,6 +126,7 @@ namespace SailingPlus.ARWater.Tools.Bench
             new BenchConfiguration("refr-refl-dist", "Refraction + reflection + distortion", null, true, true, true, ReflectionMode.Planar, false),
             // All effects on a phone with depth: what the depth tier adds (its depth sample and math, URP's depth copy).
             new BenchConfiguration("depth", "All effects with the depth tier (the phone's depth in URP's depth texture)", null, false, true, true, ReflectionMode.Planar, true, depth: true),
+            new BenchConfiguration("ripples", "All effects with ripples (WaterRipples: a boat's wake and a tap's ring)", null, false, true, true, ReflectionMode.Planar, true, ripples: true),
         };
 
         public static BenchConfiguration Base => Find(BaseId);

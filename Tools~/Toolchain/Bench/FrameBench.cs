@@ -15,6 +15,7 @@ namespace SailingPlus.ARWater.Tools.Bench
         public static readonly IReadOnlyList<string> PhonePassPrefixes = new[]
         {
             "camera feed copy", "planar reflection", "background + opaques + caustics", "depth texture copy", "opaque texture copy", "water", "final blit",
+            "ripple simulation",
         };
 
         // ... and those it does not: the preview simulates the phone camera (ARCore delivers that image), renders
@@ -55,6 +56,9 @@ namespace SailingPlus.ARWater.Tools.Bench
             CameraSupersampling = 1,
             Capture = Captures.Frame,
             EnvironmentDepth = c.Depth ? EnvironmentDepthLevel.DepthTexture : EnvironmentDepthLevel.None,
+            // The preview's ripples: the white boat sailing on the water through the bench's frames (at its place at 1 s:
+            // its wake is added every frame, a Sources pass each) and a tap's ring.
+            Ripples = c.Ripples ? Figures.RippleHistory(1.0) : null,
             // The plane in the paper's sun-map mode (CausticsKeywords).
             Caustics = c.CausticsOnPlane ? new Dictionary<string, float[]>(StringComparer.Ordinal) { ["_CausticsMode"] = new[] { 1f } }
                 : new Dictionary<string, float[]>(StringComparer.Ordinal),
@@ -78,10 +82,15 @@ namespace SailingPlus.ARWater.Tools.Bench
             var water = Stats(ShaderCosts.WaterRole);
             var caustics = Stats(ShaderCosts.CausticsRole);
             var plane = Stats(ShaderCosts.BackgroundPlaneRole);
-            if (water == null || (c.CausticsKeywords != null && caustics == null) || (c.ReflectionPass && plane == null)) return null;
-            return AdrenoEstimate.Of(width, height, t.FeedScale, t.FeedReaders != CameraFeedReaders.None,
+            var step = Stats(ShaderCosts.RippleStepRole);
+            var sources = Stats(ShaderCosts.RippleSourcesRole);
+            if (water == null || (c.CausticsKeywords != null && caustics == null) || (c.ReflectionPass && plane == null)
+                || (c.Ripples && (step == null || sources == null))) return null;
+            var passes = AdrenoEstimate.Of(width, height, t.FeedScale, t.FeedReaders != CameraFeedReaders.None,
                 water, t.WaterFragments, caustics, t.CausticsFragments, plane, t.ReflectionPixelsDrawn, t.ReflectionWidth, t.ReflectionHeight,
                 c.Depth, t.OpaqueCopy);
+            if (c.Ripples) passes.InsertRange(0, AdrenoEstimate.Ripples(step, sources, t.RippleCells, t.RippleStepPasses, t.RippleSourcePasses));
+            return passes;
         }
 
         // The `reflection` configuration at every pose of the preview: the pixels its pass draws and the water's screen bounds.
@@ -207,6 +216,9 @@ namespace SailingPlus.ARWater.Tools.Bench
                     t.FeedReaders = frame.FeedReaders;
                     t.FeedScale = s.CameraFeedScale;
                     t.OpaqueCopy = s.OpaqueTexture;
+                    t.RippleCells = frame.RippleCells;
+                    t.RippleStepPasses = frame.RippleStepPasses;
+                    t.RippleSourcePasses = frame.RippleSourcePasses;
                     if (c.ReflectionPass)
                     {
                         if (frame.ReflectionRendered && frame.Reflection != null)

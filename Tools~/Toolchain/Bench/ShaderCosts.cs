@@ -25,6 +25,9 @@ namespace SailingPlus.ARWater.Tools.Bench
         public const string WaterRole = "water";
         public const string CausticsRole = "caustics";
         public const string BackgroundPlaneRole = "reflection pass: background plane";
+        public const string RippleStepRole = "ripple simulation: step";
+        public const string RippleSourcesRole = "ripple simulation: sources";
+        public const string RipplesShader = "WaterRipples";
 
         // The package shaders a configuration draws, with the keywords each is drawn with (the preview's own
         // stand-ins for the virtual objects are not package shaders and are left out).
@@ -35,6 +38,11 @@ namespace SailingPlus.ARWater.Tools.Bench
                 yield return (CausticsRole, BenchConfiguration.CausticsShader, BenchConfiguration.CausticsPass, c.CausticsKeywords);
             if (c.ReflectionPass)
                 yield return (BackgroundPlaneRole, BenchConfiguration.BackgroundPlaneShader, BenchConfiguration.BackgroundPlanePass, Array.Empty<string>());
+            if (c.Ripples)
+            {
+                yield return (RippleStepRole, RipplesShader, "ARWaterRippleStep", Array.Empty<string>());
+                yield return (RippleSourcesRole, RipplesShader, "ARWaterRippleSources", Array.Empty<string>());
+            }
         }
 
         // Compiles (or takes from the compile cache) every variant the configurations use; Adreno statistics

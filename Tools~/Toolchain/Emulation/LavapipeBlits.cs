@@ -30,6 +30,9 @@ namespace SailingPlus.ARWater.Tools.Emulation
         // Blits run so far (each pass of a -1 blit counts), and blits left alone (no package shader).
         public int BlitCount { get; private set; }
         public int Unmodelled { get; private set; }
+        // Wall-clock time spent executing command buffers (each submitted and waited for), and the blits per pass name.
+        public double ExecuteMilliseconds { get; private set; }
+        public readonly Dictionary<string, int> PassCounts = new Dictionary<string, int>(StringComparer.Ordinal);
 
         LavapipeBlits(GpuContext gpu)
         {
@@ -89,6 +92,19 @@ namespace SailingPlus.ARWater.Tools.Emulation
 
         void Gpu.IExecutor.Execute(IReadOnlyList<GpuCommand> commands)
         {
+            var clock = System.Diagnostics.Stopwatch.StartNew();
+            try
+            {
+                Run(commands);
+            }
+            finally
+            {
+                ExecuteMilliseconds += clock.Elapsed.TotalMilliseconds;
+            }
+        }
+
+        void Run(IReadOnlyList<GpuCommand> commands)
+        {
             // Uploads happen outside a command list: every image first.
             foreach (GpuCommand c in commands)
             {
@@ -141,6 +157,7 @@ namespace SailingPlus.ARWater.Tools.Emulation
                 cmd.Draw(pipeline, _quad, Resources(pipeline, c.material, source));
                 cmd.EndRenderPass();
                 BlitCount++;
+                PassCounts[passes[index].Name] = PassCounts.TryGetValue(passes[index].Name, out int n) ? n + 1 : 1;
             }
         }
 

@@ -26,8 +26,15 @@ namespace SailingPlus.ARWater.Tools.Preview
         public static void Ripples(FrameSettings s)
         {
             s.Time = Math.Max(s.Time, RipplesTime);
-            s.Ripples = new RippleHistory { Boat = "boat 1", Velocity = Quaternion.Euler(0f, 35f, 0f) * new Vector3(0f, 0f, 0.35f), Arrives = RipplesTime };
-            s.Ripples.Drops.Add((0.8, new Vector3(0.15f, 0f, -0.3f), 10f));
+            s.Ripples = RippleHistory(RipplesTime);
+        }
+
+        // The boat reaches its place at `arrives` and sails on.
+        public static RippleHistory RippleHistory(double arrives)
+        {
+            var history = new RippleHistory { Boat = "boat 1", Velocity = Quaternion.Euler(0f, 35f, 0f) * new Vector3(0f, 0f, 0.35f), Arrives = arrives };
+            history.Drops.Add((0.8, new Vector3(0.15f, 0f, -0.3f), 10f));
+            return history;
         }
 
         public static IReadOnlyList<Shot> Stills(FrameSettings template)

@@ -178,6 +178,9 @@ namespace SailingPlus.ARWater.Tools.Preview
     public sealed class FrameResult
     {
         public Image Frame;
+        // With FrameSettings.Ripples: the simulation's cells and the ripple shader's passes the frame itself ran.
+        public long RippleCells;
+        public int RippleStepPasses, RippleSourcePasses;
         public Image CameraImage;
         public Image Depth;              // RGB = millimetres / 65535 (0 = no depth), as a 16-bit PNG stores it
         public Image CameraFeed;

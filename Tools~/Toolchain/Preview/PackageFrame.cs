@@ -43,6 +43,8 @@ namespace SailingPlus.ARWater.Tools.Preview
         public CameraFeedReaders FeedReaders;    // what reported reading the camera feed while the cameras rendered
         public RenderTexture RippleTexture;      // WaterRipples.texture (FrameSettings.Ripples), drawn on lavapipe by LavapipeBlits
         public Vector3 BoatOffset;               // how far the ripples' boat is from its placement at the frame's time
+        public double RippleMilliseconds;        // lavapipe time of the ripples' command buffer of the frame itself
+        public int RippleStepPasses, RippleSourcePasses;   // the ripple shader's passes that frame ran
         public readonly List<string> Log = new List<string>();
 
         sealed class Recorder : RenderLoop.ICameraRenderer
@@ -137,8 +139,13 @@ namespace SailingPlus.ARWater.Tools.Preview
                             boat.transform.position = boatPlacement + s.Ripples.Offset(at);
                             for (; dropped < s.Ripples.Drops.Count && s.Ripples.Drops[dropped].time <= at; dropped++)
                                 ripples.Drop(s.Ripples.Drops[dropped].point, s.Ripples.Drops[dropped].height);
+                            double ms = blits.ExecuteMilliseconds;
+                            int steps = Count(blits, "ARWaterRippleStep"), sources = Count(blits, "ARWaterRippleSources");
                             if (f == frames - 1) recorder.Cameras.Clear();
                             PlayerLoop.Frame(Step);
+                            frame.RippleMilliseconds = blits.ExecuteMilliseconds - ms;
+                            frame.RippleStepPasses = Count(blits, "ARWaterRippleStep") - steps;
+                            frame.RippleSourcePasses = Count(blits, "ARWaterRippleSources") - sources;
                         }
                         rendered = Time.frameCount;
                         PlayerLoop.time = s.Time;
@@ -178,6 +185,8 @@ namespace SailingPlus.ARWater.Tools.Preview
                 RenderLoop.cameraRenderer = savedRenderer;
             }
         }
+
+        static int Count(LavapipeBlits blits, string pass) => blits.PassCounts.TryGetValue(pass, out int n) ? n : 0;
 
         // The frame's settings as the components' own: the water's toggles, its material (a copy with the overrides),
         // the reflection's, the background plane's and the caustics plane's settings.

@@ -206,7 +206,15 @@ namespace SailingPlus.ARWater.Tools.Preview
 
             var water = WaterMaterial(settings, package);
             // WaterRipples' state as its shader left it on this device (the material's _RIPPLES came from the component).
-            if (package.RippleTexture != null) water.SetTexture("_RippleTex", _blits.Image(package.RippleTexture));
+            if (package.RippleTexture != null)
+            {
+                water.SetTexture("_RippleTex", _blits.Image(package.RippleTexture));
+                // The frame's own simulation passes (the history before it is not this frame's work).
+                timings.Add(new PassTiming("ripple simulation (WaterRipples)", package.RippleMilliseconds));
+                result.RippleCells = (long)package.RippleTexture.width * package.RippleTexture.height;
+                result.RippleStepPasses = package.RippleStepPasses;
+                result.RippleSourcePasses = package.RippleSourcePasses;
+            }
             // The water's part of this camera's view, which is all of the reflection texture the water samples
             // (ScreenBounds; the bench compares it with what the reflection pass draws).
             {
