@@ -53,6 +53,17 @@ namespace SailingPlus.ARWater
             return new Vector2Int(Cells(worldSize.x, cellSize), Cells(worldSize.y, cellSize));
         }
 
+        // Whether a water resized to `wanted` cells needs a new grid: only past a quarter more or less along an axis, so a
+        // pinch does not rebuild (and clear) the textures every frame; meanwhile the cells stretch with the water and
+        // the coefficients follow them (the stability clamp included).
+        public static bool NeedsNewGrid(Vector2Int current, Vector2Int wanted)
+        {
+            if (current.x <= 0 || current.y <= 0) return true;
+            return Off(current.x, wanted.x) || Off(current.y, wanted.y);
+        }
+
+        static bool Off(int current, int wanted) => wanted > current * 1.25f || wanted < current * 0.8f;
+
         static int Cells(float extent, float cellSize)
         {
             if (!Finite.Is(extent) || !Finite.Is(cellSize) || extent <= 0f || cellSize <= 0f) return MinimumResolution;

@@ -175,7 +175,7 @@ namespace SailingPlus.ARWater
 
             Vector2 size = water.worldSize;
             Vector2Int resolution = RippleSimulation.Resolution(size, _cellSize);
-            if (_state[0] == null || resolution != _resolution)
+            if (_state[0] == null || RippleSimulation.NeedsNewGrid(_resolution, resolution))
             {
                 ReleaseTextures();
                 _resolution = resolution;
@@ -202,7 +202,7 @@ namespace SailingPlus.ARWater
                 Graphics.ExecuteCommandBuffer(_command);
                 _clockStarted = false;
             }
-            _cellWorld = new Vector2(size.x / resolution.x, size.y / resolution.y);
+            _cellWorld = new Vector2(size.x / _resolution.x, size.y / _resolution.y);
             return true;
         }
 

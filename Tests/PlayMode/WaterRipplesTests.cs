@@ -162,6 +162,29 @@ namespace SailingPlus.ARWater.Tests
             Assert.That(coefficients[1].damping, Is.EqualTo(coefficients[0].damping));
         }
 
+        // A pinch resizes the water every frame: the grid stays (the cells stretch) until it is a quarter off.
+        [UnityTest]
+        public IEnumerator APinchKeepsTheTexturesUntilTheWaterIsAQuarterLarger()
+        {
+            WaterScene.ExpectRefractionSourceLine();
+            WaterRipples ripples = AddRipples();
+            yield return new WaitForEndOfFrame();
+            RenderTexture first = ripples.texture;
+            RenderTexture other = first;
+            for (int i = 1; i <= 10; i++)
+            {
+                _scene.water.size = new Vector2(0.5f + 0.01f * i, 0.5f + 0.01f * i);
+                yield return new WaitForEndOfFrame();
+                if (ripples.texture != first && ripples.texture != other) other = ripples.texture;
+            }
+            Assert.That(ripples.resolution, Is.EqualTo(new Vector2Int(128, 128)), "0.6 m: still the 0.5 m grid");
+            Assert.That(ripples.coefficients.kx, Is.LessThan(RippleSimulation.Coefficients(ripples.waveSpeed, 0f, 0f, 1f / 120f, new Vector2(0.5f / 128f, 0.5f / 128f)).kx),
+                "the stretched cells: a smaller Laplacian weight");
+            _scene.water.size = new Vector2(0.7f, 0.7f);
+            yield return new WaitForEndOfFrame();
+            Assert.That(ripples.resolution, Is.EqualTo(new Vector2Int(179, 179)), "0.7 m: a new grid");
+        }
+
         [UnityTest]
         public IEnumerator WithoutTheShaderItSaysSoOnceAndStaysOff()
         {

@@ -194,6 +194,17 @@ namespace SailingPlus.ARWater.Tests
         }
 
         [Test]
+        public void APinchKeepsTheGridUntilTheWaterIsAQuarterLargerOrSmaller()
+        {
+            var grid = new Vector2Int(256, 256);
+            Assert.That(RippleSimulation.NeedsNewGrid(grid, new Vector2Int(300, 256)), Is.False);
+            Assert.That(RippleSimulation.NeedsNewGrid(grid, new Vector2Int(210, 256)), Is.False);
+            Assert.That(RippleSimulation.NeedsNewGrid(grid, new Vector2Int(330, 256)), Is.True);
+            Assert.That(RippleSimulation.NeedsNewGrid(grid, new Vector2Int(256, 200)), Is.True);
+            Assert.That(RippleSimulation.NeedsNewGrid(default, grid), Is.True, "no grid yet");
+        }
+
+        [Test]
         public void ASourceIsASmoothBumpOfItsRadius()
         {
             Assert.That(RippleSimulation.SourceWeight(5f, 5f, 5f, 5f, 3f), Is.EqualTo(1f).Within(1e-6f));
