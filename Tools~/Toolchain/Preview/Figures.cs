@@ -20,12 +20,15 @@ namespace SailingPlus.ARWater.Tools.Preview
         // Every still renders the package as it ships (the .shader defaults and the components' defaults); a shot
         // only chooses the pose and which effects are on, as WaterSurface's toggles would.
         // The ripples still and animation: the white boat ("boat 1") sails at 0.35 m/s (faster than the 0.25 m/s waves: a V wake) to its place, arriving at 2.5 s,
-        // and a tap drops a ring near the water's front edge at 0.8 s (10 mm): at 2.5 s the ring has met the edges.
+        // and a tap drops a ring near the water's front edge at 0.8 s (10 mm). The still is at 1.6 s: the ring in the
+        // middle of the water, the boat sailing in with its wake; the animation runs to the boat's arrival, the ring
+        // meeting the edges.
         public const double RipplesTime = 2.5;
+        public const double RipplesStillTime = 1.6;
 
         public static void Ripples(FrameSettings s)
         {
-            s.Time = Math.Max(s.Time, RipplesTime);
+            s.Time = Math.Max(s.Time, RipplesStillTime);
             s.Ripples = RippleHistory(RipplesTime);
         }
 
@@ -99,7 +102,7 @@ namespace SailingPlus.ARWater.Tools.Preview
                 s.Effects.Reflection = ReflectionMode.Analytic;
                 s.Effects.Caustics = false;
             });
-            Add("ripples", "Ripples (WaterRipples): the white boat's wake and the ring of a tap, every effect on", Ripples);
+            Add("ripples", "Ripples (WaterRipples): the ring of a tap and the white boat sailing in with its wake, every effect on", Ripples);
             Add("pose_close", "Close to the water (every effect)", s => s.Pose = CameraPath.Close);
             Add("pose_far", "Far from the water (every effect)", s => s.Pose = CameraPath.Far);
             Add("pose_down", "Looking down (every effect): the reflected background shows what lies under the camera", s => s.Pose = CameraPath.Down);
