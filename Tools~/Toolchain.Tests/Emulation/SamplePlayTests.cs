@@ -66,6 +66,51 @@ namespace SailingPlus.ARWater.Tools.Tests.Emulation
             Assert.That(_logs.Where(l => l.type == LogType.Error || l.type == LogType.Exception), Is.Empty);
         }
 
+        // The first tap places the water; a tap on the placed water drops a ring (WaterRipples.Drop) and leaves it where it
+        // is; a tap beside it moves it.
+        [Test]
+        public void ATapOnThePlacedWaterDropsARingAndATapBesideItMovesIt()
+        {
+            ARSimulation.supported = true;
+            ARSimulation.AddHorizontalSurface("Floor", new Vector3(0f, -1.4f, 0f), new Vector2(20f, 20f));
+            AssetLoader loader = EmulatedPackage.NewLoader();
+            GraphicsSettings.defaultRenderPipeline = loader.LoadAsset<UniversalRenderPipelineAsset>(Pipeline);
+            AssetLoader.LoadedScene scene = loader.LoadScene(Scene);
+            GameObject water = scene.Find("AR Water");
+            var ripples = water.GetComponent<WaterRipples>();
+            Assert.That(ripples, Is.Not.Null, "the sample's water has ripples");
+            Frames(30);
+            var centre = new Vector2(Screen.width * 0.5f, Screen.height * 0.3f);
+            void Tap(Vector2 at)
+            {
+                SimulatedTouchscreen.BeginTouch(0, at);
+                Frames(2);
+                SimulatedTouchscreen.EndTouch(0, at);
+                // TapToPlace sees the ended touch in the next frame's Update.
+                Frames(1);
+            }
+            Tap(centre);
+            Frames(5);
+            Vector3 placed = water.transform.position;
+            Assert.That(water.activeSelf && ripples.isRunning, Is.True, "placed, and the ripples run");
+            long steps = ripples.stepCount;
+
+            // Time stopped: no step is due, so the ring the tap queues stays queued until time runs again.
+            Time.timeScale = 0f;
+            Tap(centre + new Vector2(20f, 0f));
+            Assert.That(ripples.pendingSources, Is.EqualTo(1), "the tap queued a ring");
+            Time.timeScale = 1f;
+            Frames(2);
+            Assert.That(ripples.pendingSources, Is.Zero, "and the next step added it");
+            Assert.That(ripples.stepCount, Is.GreaterThan(steps));
+            Assert.That(water.transform.position, Is.EqualTo(placed), "a tap on the water does not move it");
+
+            Tap(new Vector2(Screen.width * 0.5f, Screen.height * 0.05f));
+            Frames(2);
+            Assert.That(water.transform.position, Is.Not.EqualTo(placed), "a tap beside the water moves it");
+            Assert.That(_logs.Where(l => l.type != LogType.Log), Is.Empty);
+        }
+
         [Test]
         public void TenSecondsOfTheSampleWithATapAndAPinchLogNoErrorOrWarning()
         {

@@ -53,6 +53,15 @@ namespace SailingPlus.ARWater.Tools.Tests.Unity
             foreach (UnityYamlObject component in scene.Objects.Where(o => !o.Stripped && o.Body.Has("m_GameObject") && o.ClassId != 1))
             {
                 UnityYamlObject owner = scene[component["m_GameObject"].FileId];
+                if (owner.Stripped)
+                {
+                    // A component added to a prefab instance's object: the instance lists it (as Unity saves it).
+                    var added = scene[owner["m_PrefabInstance"].FileId]["m_Modification"]["m_AddedComponents"].Items;
+                    Assert.That(added.Select(c => c["addedObject"].FileId), Does.Contain(component.FileId), component + " is not among its prefab instance's added components");
+                    Assert.That(added.Single(c => c["addedObject"].FileId == component.FileId)["targetCorrespondingSourceObject"].FileId,
+                        Is.EqualTo(owner["m_CorrespondingSourceObject"].FileId), component + " is added to another object of the prefab");
+                    continue;
+                }
                 Assert.That(owner["m_Component"].Items.Select(c => c["component"].FileId), Does.Contain(component.FileId), component + " is not listed by its GameObject");
             }
             foreach (UnityYamlObject t in scene.OfType("Transform").Where(t => !t.Stripped))
