@@ -59,6 +59,10 @@ namespace SailingPlus.ARWater.Tools.Preview
         // EnvironmentDepthImage's globals as the water read them (the vectors; the texture is the preview's depth image).
         public bool DepthImagePublished;
         public readonly Dictionary<string, float[]> DepthImageGlobals = new Dictionary<string, float[]>(StringComparer.Ordinal);
+        public RenderTexture RippleTexture;      // WaterRipples.texture (FrameSettings.Ripples), drawn on lavapipe by LavapipeBlits
+        public Vector3 BoatOffset;               // how far the ripples' boat is from its placement at the frame's time
+        public double RippleMilliseconds;        // lavapipe time of the ripples' command buffer of the frame itself
+        public int RippleStepPasses, RippleSourcePasses;   // the ripple shader's passes that frame ran
         public readonly List<string> Log = new List<string>();   // what the session logged up to this frame
 
         // The cameras the emulated pipeline renders in a frame, recorded instead of drawn (the preview draws them).
@@ -196,8 +200,9 @@ namespace SailingPlus.ARWater.Tools.Preview
         }
 
         public static PackageFrame Play(FrameSettings s, UnityCamera phone, Vector3 waterCentre, Vector2 waterSize, bool depthTexture,
-            ShaderPass waterPass, ShaderPass causticsPass)
+            ShaderPass waterPass, ShaderPass causticsPass, LavapipeBlits blits = null, Vector3 boatPlacement = default)
         {
+            if (s.Ripples != null && blits == null) throw new ArgumentException("ripples need LavapipeBlits to run their shader", nameof(blits));
             using var session = new Session();
             Screen.SetSize(s.Width, s.Height);
             var rendererData = ScriptableObject.CreateInstance<UniversalRendererData>();
@@ -224,15 +229,60 @@ namespace SailingPlus.ARWater.Tools.Preview
                 EnvironmentDepthImage.Publish(cameraObject, new Texture2D(1, 1), Matrix4x4.identity,
                     EnvironmentDepthImage.ForwardScale(cameraObject.transform.localToWorldMatrix));
 
+            WaterRipples ripples = null;
+            GameObject boat = null;
+            if (s.Ripples != null)
+            {
+                ripples = waterObject.AddComponent<WaterRipples>();
+                ripples.shader = Session.Loader.LoadAsset<Shader>("Shaders/WaterRipples.shader");
+                boat = new GameObject("Ripples boat", typeof(RippleSource));
+            }
             waterObject.SetActive(true);
-            // Two frames: the components start and register, then the frame at the settings' time (exactly, in
-            // double: the water clock reads Time.timeAsDouble).
-            PlayerLoop.time = Math.Max(0.0, s.Time - 2.0 * Step);
-            session.Frame(Step);
-            PlayerLoop.time = s.Time - Step;
-            session.Frame(Step);
-            return session.Capture(waterObject, camera);
+            if (s.Ripples == null)
+            {
+                // Two frames: the components start and register, then the frame at the settings' time (exactly, in
+                // double: the water clock reads Time.timeAsDouble).
+                PlayerLoop.time = Math.Max(0.0, s.Time - 2.0 * Step);
+                session.Frame(Step);
+                PlayerLoop.time = s.Time - Step;
+                session.Frame(Step);
+                return session.Capture(waterObject, camera);
+            }
+
+            // The history from time 0 at 30 fps, its command buffers run on lavapipe: the boat moves before each
+            // frame (its RippleSource measures the move in Update), drops are made between frames, as a tap's.
+            double rippleMs = 0;
+            int stepPasses = 0, sourcePasses = 0;
+            using (blits.Use())
+            {
+                int frames = Math.Max(2, (int)Math.Round(s.Time / Step));
+                int dropped = 0;
+                PlayerLoop.time = s.Time - frames * Step;
+                for (int f = 0; f < frames; f++)
+                {
+                    double at = PlayerLoop.time + Step;
+                    boat.transform.position = boatPlacement + s.Ripples.Offset(at);
+                    for (; dropped < s.Ripples.Drops.Count && s.Ripples.Drops[dropped].time <= at; dropped++)
+                        ripples.Drop(s.Ripples.Drops[dropped].point, s.Ripples.Drops[dropped].height);
+                    double ms = blits.ExecuteMilliseconds;
+                    int steps = Count(blits, "ARWaterRippleStep"), sources = Count(blits, "ARWaterRippleSources");
+                    session.Frame(Step);
+                    rippleMs = blits.ExecuteMilliseconds - ms;
+                    stepPasses = Count(blits, "ARWaterRippleStep") - steps;
+                    sourcePasses = Count(blits, "ARWaterRippleSources") - sources;
+                }
+                PlayerLoop.time = s.Time;
+            }
+            PackageFrame frame = session.Capture(waterObject, camera);
+            frame.RippleMilliseconds = rippleMs;
+            frame.RippleStepPasses = stepPasses;
+            frame.RippleSourcePasses = sourcePasses;
+            frame.RippleTexture = ripples.texture;
+            frame.BoatOffset = s.Ripples.Offset(s.Time);
+            return frame;
         }
+
+        static int Count(LavapipeBlits blits, string pass) => blits.PassCounts.TryGetValue(pass, out int n) ? n : 0;
 
         // The frame's settings as the components' own: the water's toggles, its material (a copy with the overrides),
         // the reflection's, the background plane's and the caustics plane's settings.

@@ -3,6 +3,7 @@ using System.Collections.Generic;
 using System.Diagnostics;
 using System.IO;
 using System.Linq;
+using SailingPlus.ARWater.Tools.Emulation;
 using SailingPlus.ARWater.Tools.Images;
 using SailingPlus.ARWater.Tools.Preview.Scene;
 using SailingPlus.ARWater.Tools.Shaders;
@@ -73,6 +74,8 @@ namespace SailingPlus.ARWater.Tools.Preview
         readonly MeshData _waterMesh, _causticsMesh, _backgroundPlaneMesh;
         readonly Dictionary<Renderable, Dictionary<string, GpuTexture>> _itemTextures = new Dictionary<Renderable, Dictionary<string, GpuTexture>>();
         Targets _targets;
+        // Runs WaterRipples' command buffers on this device while a frame with ripples plays (FrameSettings.Ripples).
+        LavapipeBlits _blits;
 
         public PreviewScene Scene { get; }
 
@@ -145,8 +148,10 @@ namespace SailingPlus.ARWater.Tools.Preview
             settings.Validate();
             var camera = PhoneCamera(settings.Pose, settings.Width, settings.Height);
             // The package's components decide the frame (materials, keywords, the mirror, the background plane).
+            Vector3 boatPlacement = settings.Ripples != null ? Scene.Boats.Single(b => b.Group == settings.Ripples.Boat).Position : default;
+            if (settings.Ripples != null) _blits ??= LavapipeBlits.Create(_gpu);
             var package = PackageFrame.Play(settings, camera, Scene.WaterCentre, Scene.WaterSize,
-                settings.EnvironmentDepth == EnvironmentDepthLevel.DepthTexture || RefractionDepth(settings), _waterPass, _causticsPass);
+                settings.EnvironmentDepth == EnvironmentDepthLevel.DepthTexture || RefractionDepth(settings), _waterPass, _causticsPass, _blits, boatPlacement);
             return Render(settings, camera, package, null);
         }
 
@@ -172,7 +177,14 @@ namespace SailingPlus.ARWater.Tools.Preview
             // The preview's quads are Scene.WaterSize: scaled to the components' sizes, where the components put them.
             var waterTransform = package.WaterToWorld * Matrix4x4.Scale(new Vector3(package.WaterSize.x / Scene.WaterSize.x, 1f, package.WaterSize.y / Scene.WaterSize.y));
             var causticsTransform = package.CausticsTransform * Matrix4x4.Scale(new Vector3(package.CausticsSize.x / Scene.WaterSize.x, 1f, package.CausticsSize.y / Scene.WaterSize.y));
-            Matrix4x4 Placed(Renderable item) => virtualToWorld is Matrix4x4 m ? m * item.ObjectToWorld : item.ObjectToWorld;
+            // Where the virtual objects are: the ripples' boat where its RippleSource was at the frame's time, all of them
+            // carried with the placed water in --play.
+            Matrix4x4 Placed(Renderable item)
+            {
+                Matrix4x4 local = settings.Ripples != null && item.Group == settings.Ripples.Boat
+                    ? Matrix4x4.Translate(package.BoatOffset) * item.ObjectToWorld : item.ObjectToWorld;
+                return virtualToWorld is Matrix4x4 m ? m * local : local;
+            }
             var backgroundQuad = new BackgroundQuad(package.BackgroundPose, package.BackgroundSize);
             var globals = Globals(package);
             foreach (var g in package.DepthImageGlobals) globals[g.Key] = g.Value;
@@ -236,6 +248,16 @@ namespace SailingPlus.ARWater.Tools.Preview
             var water = WaterMaterial(settings, package);
             // The planted fault renders the whole texture from the main camera's view.
             if (settings.Fault == PlantedFault.ReflectionNotMirrored) water.Set("_ReflectionUVTransform", 1f, 1f, 0f, 0f);
+            // WaterRipples' state as its shader left it on this device (the material's _RIPPLES came from the component).
+            if (package.RippleTexture != null)
+            {
+                water.SetTexture("_RippleTex", _blits.Image(package.RippleTexture));
+                // The frame's own simulation passes (the history before it is not this frame's work).
+                timings.Add(new PassTiming("ripple simulation (WaterRipples)", package.RippleMilliseconds));
+                result.RippleCells = (long)package.RippleTexture.width * package.RippleTexture.height;
+                result.RippleStepPasses = package.RippleStepPasses;
+                result.RippleSourcePasses = package.RippleSourcePasses;
+            }
             // The water's part of this camera's view, which is all of the reflection texture the water samples
             // (ScreenBounds; the bench compares it with what the reflection pass draws).
             {
@@ -886,6 +908,7 @@ namespace SailingPlus.ARWater.Tools.Preview
 
         public void Dispose()
         {
+            _blits?.Dispose();
             _targets?.Dispose();
             foreach (var p in _pipelines.Values) p.Pipeline.Dispose();
             foreach (var m in _meshes.Values) m.Dispose();
