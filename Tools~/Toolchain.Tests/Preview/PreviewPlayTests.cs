@@ -131,6 +131,36 @@ namespace SailingPlus.ARWater.Tools.Tests.Preview
             Assert.That(r.LastFrame.Reflection, Is.EqualTo(ReflectionDecision.Render), "the panel pass ends with every effect back on");
         }
 
+        // The scripted tap on the placed water drops a ring: the energy of the sample's WaterRipples state, drawn into the
+        // frames, jumps right after it (before it only the boats' wakes from the pinch, dying down). Planted: TapToPlace
+        // disabled (no water, no ring) fails here.
+        [Test]
+        public void ATapOnThePlacedWaterMakesARing()
+        {
+            SamplePlay.Result r = SamplePlay.Run(PreviewTestRenderer.Shared, Short());
+            Assert.That(RingProblems(r), Is.Empty);
+        }
+
+        [Test]
+        public void WithoutTapToPlaceThereIsNoRingAndTheCheckSaysSo()
+        {
+            SamplePlay.Result r = SamplePlay.Run(PreviewTestRenderer.Shared, Short(PlayFault.TapToPlaceDisabled));
+            Assert.That(RingProblems(r), Is.Not.Empty);
+        }
+
+        static List<string> RingProblems(SamplePlay.Result r)
+        {
+            var problems = new List<string>();
+            int ringFrame = r.Events.Where(e => e.Kind == "ring").Max(e => e.Frame);
+            int lastBefore = r.FrameNumbers.FindLastIndex(f => f < ringFrame);
+            int firstAfter = r.FrameNumbers.FindIndex(f => f >= ringFrame + 3);
+            if (lastBefore < 0 || firstAfter < 0) return problems.Append("no frames around the ring tap").ToList();
+            double before = r.RippleEnergy[lastBefore], after = r.RippleEnergy[firstAfter];
+            if (!(after > 1e-6 && after > 2.0 * before))
+                problems.Add($"the ripples' energy is {after:G3} just after the ring tap, {before:G3} just before it");
+            return problems;
+        }
+
         // On a phone with depth ARWaterDepth gives the AR camera the depth tier, and the frames are drawn with it.
         [Test]
         public void OnAPhoneWithDepthARWaterDepthDecidesTheTier()

@@ -126,6 +126,8 @@ namespace SailingPlus.ARWater.Tools.Preview
                 var reflection = waterObject.GetComponent<PlanarReflection>();
                 var caustics = waterObject.GetComponentInChildren<CausticsPlane>(true);
                 var background = waterObject.GetComponentInChildren<BackgroundPlane>(true);
+                // WaterRipples' state as its passes left it (the scene's own WaterRipples: the sample's in --play).
+                if (waterObject.TryGetComponent(out WaterRipples waterRipples) && waterRipples.isRunning) frame.RippleTexture = waterRipples.texture;
                 frame.WaterDrawn = water.isReady;
                 frame.WaterToWorld = water.transform.localToWorldMatrix;
                 frame.WaterSize = water.size;

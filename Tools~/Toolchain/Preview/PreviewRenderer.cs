@@ -77,6 +77,9 @@ namespace SailingPlus.ARWater.Tools.Preview
         // Runs WaterRipples' command buffers on this device while a frame with ripples plays (FrameSettings.Ripples).
         LavapipeBlits _blits;
 
+        // The emulated engine's command buffers on this renderer's device (WaterRipples' passes), made on first use.
+        public LavapipeBlits Blits => _blits ??= LavapipeBlits.Create(_gpu);
+
         public PreviewScene Scene { get; }
 
         // Compiles nothing yet (pipelines are built on first use, cached per keyword set and target).

@@ -76,6 +76,9 @@ namespace SailingPlus.ARWater.Tools.Preview
             public readonly List<string> Problems = new List<string>();   // errors, exceptions, asserts and warnings logged
             public IReadOnlyList<ScriptedEvent> Events;
             public int FirstFrameWithWater = -1;                          // the first frame the water was drawn
+            // Per frame written (as FrameNumbers): the sum of the squared ripple heights in WaterRipples' state (its R, a
+            // measure of the waves' energy), 0 without.
+            public readonly List<double> RippleEnergy = new List<double>();
             public Vector2 TapScreen;
             public PackageFrame LastFrame;                                // what the components set for the last kept frame
             public float FinalWaterScale;                                 // the water's local scale (x) at the end: the pinch's
@@ -151,7 +154,8 @@ namespace SailingPlus.ARWater.Tools.Preview
                     result.Log.Add(Line(frame, "event", e.Kind + ": " + e.Description));
                 }
                 Pose(scene.Camera, phone);
-                session.Frame(Step);
+                // The frame's command buffers (WaterRipples' passes) run on the renderer's lavapipe device.
+                using (renderer.Blits.Use()) session.Frame(Step);
                 for (; logged < session.Log.Count; logged++)
                 {
                     var entry = session.Log[logged];
@@ -168,6 +172,7 @@ namespace SailingPlus.ARWater.Tools.Preview
                 Matrix4x4 carried = package.WaterToWorld * Matrix4x4.Scale(new Vector3(package.WaterSize.x / renderer.Scene.WaterSize.x, 1f,
                     package.WaterSize.y / renderer.Scene.WaterSize.y)) * Matrix4x4.Translate(-renderer.Scene.WaterCentre);
                 FrameResult r = renderer.Render(settings, camera, package, carried);
+                result.RippleEnergy.Add(package.RippleTexture != null ? Energy(renderer.Blits.Read(package.RippleTexture)) : 0.0);
                 result.LastFrame = package;
                 result.Frames.Add(r.Frame);
                 result.FrameNumbers.Add(frame);
@@ -176,6 +181,13 @@ namespace SailingPlus.ARWater.Tools.Preview
             result.SimulatedSeconds = Time.timeAsDouble;
             result.FinalWaterScale = scene.Water.transform.localScale.x;
             return result;
+        }
+
+        static double Energy(float[] rgba)
+        {
+            double sum = 0;
+            for (int i = 0; i < rgba.Length; i += 4) sum += (double)rgba[i] * rgba[i];
+            return sum;
         }
 
         // The default script: a tap on the floor at `tap` once the floor is found, a pinch that makes the water about
@@ -206,6 +218,15 @@ namespace SailingPlus.ARWater.Tools.Preview
             events.Add(new ScriptedEvent { Frame = pinchEnd, Kind = "pinch", Screen = tap, Description = "fingers 1 and 2 up",
                 Apply = s => { SimulatedTouchscreen.EndTouch(1); SimulatedTouchscreen.EndTouch(2); } });
 
+            // A tap on the placed water, off its centre: TapToPlace drops a ring there (WaterRipples.Drop) instead of
+            // moving the water; the ring spreads, meets the edges and fades while the panel is pressed.
+            Vector2 ring = tap + new Vector2(0.06f * screenWidth, 0f);
+            int ringFrame = pinchEnd + 3;
+            events.Add(new ScriptedEvent { Frame = ringFrame, Kind = "ring", Screen = ring, Description = $"finger 0 down on the water at ({ring.x:0}, {ring.y:0})",
+                Apply = s => SimulatedTouchscreen.BeginTouch(0, ring) });
+            events.Add(new ScriptedEvent { Frame = ringFrame + 2, Kind = "ring", Screen = ring, Description = "finger 0 up: a tap on the placed water",
+                Apply = s => SimulatedTouchscreen.EndTouch(0, ring) });
+
             // Each effect off and on again (the reflection through its three modes), then the quality tiers.
             var presses = new (WaterEffectsPanel.Setting Setting, int Choice, string Name)[]
             {
@@ -216,7 +237,7 @@ namespace SailingPlus.ARWater.Tools.Preview
                 (WaterEffectsPanel.Setting.Caustics, 0, "Caustics: Off"), (WaterEffectsPanel.Setting.Caustics, 1, "Caustics: On"),
                 (WaterEffectsPanel.Setting.Quality, 0, "Quality: Low"), (WaterEffectsPanel.Setting.Quality, 2, "Quality: High"),
             };
-            int first = pinchEnd + 8, last = Math.Max(first, frames - 6);
+            int first = ringFrame + 8, last = Math.Max(first, frames - 6);
             for (int i = 0; i < presses.Length; i++)
             {
                 var p = presses[i];
