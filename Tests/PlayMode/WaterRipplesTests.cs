@@ -84,6 +84,45 @@ namespace SailingPlus.ARWater.Tests
             yield return null;
             Assert.That(Count<RenderTexture>(), Is.EqualTo(textures), "render textures");
             Assert.That(Count<Material>(), Is.EqualTo(materials), "materials");
+            Assert.That(FlowUpdatedHandlers(_scene.water), Is.Zero, "no handler left on the water's flowUpdated");
+        }
+
+        // Subscribers of WaterSurface.flowUpdated (a field-like event): what a disabled WaterRipples forgot to unsubscribe.
+        static int FlowUpdatedHandlers(WaterSurface water)
+        {
+            var field = typeof(WaterSurface).GetField("flowUpdated", System.Reflection.BindingFlags.Instance | System.Reflection.BindingFlags.NonPublic);
+            Assert.That(field, Is.Not.Null);
+            return (field.GetValue(water) as System.Delegate)?.GetInvocationList().Length ?? 0;
+        }
+
+        // A source enabled and disabled a few times counts once: moved, it queues one wake, not one per past enable.
+        // Planted: without RippleSource's removal in OnDisable each enable adds it to the sources again.
+        [UnityTest]
+        public IEnumerator ASourceEnabledAgainCountsOnce()
+        {
+            WaterScene.ExpectRefractionSourceLine();
+            WaterRipples ripples = AddRipples();
+            var boat = new GameObject("Test Boat", typeof(RippleSource));
+            var source = boat.GetComponent<RippleSource>();
+            try
+            {
+                Time.timeScale = 0f;
+                for (int i = 0; i < 3; i++)
+                {
+                    source.enabled = false;
+                    source.enabled = true;
+                }
+                yield return new WaitForEndOfFrame();
+                yield return new WaitForEndOfFrame();
+                boat.transform.position = new Vector3(0.05f, 0f, 0f);
+                yield return new WaitForEndOfFrame();
+                Assert.That(ripples.pendingSources, Is.EqualTo(1));
+            }
+            finally
+            {
+                Time.timeScale = 1f;
+                Object.Destroy(boat);
+            }
         }
 
         [UnityTest]

@@ -64,6 +64,25 @@ namespace SailingPlus.ARWater.Tools.Tests.Ripples
             return ripples;
         }
 
+        // Disabled, WaterRipples gives back its command buffer (and re-enabled makes one again): 50 cycles leave as many
+        // live command buffers as before. Planted: without _command.Release() in OnDisable each cycle leaks one.
+        [Test]
+        public void EnableDisableCyclesLeaveNoCommandBuffer()
+        {
+            WaterRipples ripples = CreateWater();
+            Frames(2, 1f / 30f);
+            ripples.enabled = false;
+            int buffers = UnityEngine.Rendering.CommandBuffer.liveCount;
+            for (int i = 0; i < 50; i++)
+            {
+                ripples.enabled = true;
+                Frames(3, 1f / 30f);
+                Assert.That(ripples.stepCount, Is.GreaterThan(0), "iteration " + i);
+                ripples.enabled = false;
+            }
+            Assert.That(UnityEngine.Rendering.CommandBuffer.liveCount, Is.EqualTo(buffers));
+        }
+
         static void Frames(int count, float step)
         {
             for (int i = 0; i < count; i++) PlayerLoop.Frame(step);
