@@ -41,6 +41,17 @@ namespace SailingPlus.ARWater.Tools.Tests.Emulation
 
         void Record(LogType type, string message, Object context) => _logs.Add((type, message));
 
+        // The sample scene with its URP asset on a supported phone; floor: a room-sized floor, where the authored camera
+        // (looking level) finds it a few metres ahead for the taps.
+        static AssetLoader.LoadedScene LoadSample(bool floor)
+        {
+            ARSimulation.supported = true;
+            if (floor) ARSimulation.AddHorizontalSurface("Floor", new Vector3(0f, -1.4f, 0f), new Vector2(20f, 20f));
+            AssetLoader loader = EmulatedPackage.NewLoader();
+            GraphicsSettings.defaultRenderPipeline = loader.LoadAsset<UniversalRenderPipelineAsset>(Pipeline);
+            return loader.LoadScene(Scene);
+        }
+
         static void Frames(int count)
         {
             for (int i = 0; i < count; i++) PlayerLoop.Frame(Step);
@@ -71,10 +82,7 @@ namespace SailingPlus.ARWater.Tools.Tests.Emulation
         [Test]
         public void OnASlowPhoneTheGovernorStepsTheTierDownOnceAndSaysSo()
         {
-            ARSimulation.supported = true;
-            AssetLoader loader = EmulatedPackage.NewLoader();
-            GraphicsSettings.defaultRenderPipeline = loader.LoadAsset<UniversalRenderPipelineAsset>(Pipeline);
-            AssetLoader.LoadedScene scene = loader.LoadScene(Scene);
+            AssetLoader.LoadedScene scene = LoadSample(floor: false);
             GameObject water = scene.Find("AR Water");
             water.SetActive(true);
             var governor = Object.FindAnyObjectByType<WaterQualityGovernor>();
@@ -92,11 +100,7 @@ namespace SailingPlus.ARWater.Tools.Tests.Emulation
         [Test]
         public void ATapOnThePlacedWaterDropsARingAndATapBesideItMovesIt()
         {
-            ARSimulation.supported = true;
-            ARSimulation.AddHorizontalSurface("Floor", new Vector3(0f, -1.4f, 0f), new Vector2(20f, 20f));
-            AssetLoader loader = EmulatedPackage.NewLoader();
-            GraphicsSettings.defaultRenderPipeline = loader.LoadAsset<UniversalRenderPipelineAsset>(Pipeline);
-            AssetLoader.LoadedScene scene = loader.LoadScene(Scene);
+            AssetLoader.LoadedScene scene = LoadSample(floor: true);
             GameObject water = scene.Find("AR Water");
             var ripples = water.GetComponent<WaterRipples>();
             Assert.That(ripples, Is.Not.Null, "the sample's water has ripples");
@@ -135,12 +139,7 @@ namespace SailingPlus.ARWater.Tools.Tests.Emulation
         [Test]
         public void TenSecondsOfTheSampleWithATapAndAPinchLogNoErrorOrWarning()
         {
-            ARSimulation.supported = true;
-            // A room-sized floor: the authored camera looks level, so the tap ray meets the floor a few metres ahead.
-            ARSimulation.AddHorizontalSurface("Floor", new Vector3(0f, -1.4f, 0f), new Vector2(20f, 20f));
-            AssetLoader loader = EmulatedPackage.NewLoader();
-            GraphicsSettings.defaultRenderPipeline = loader.LoadAsset<UniversalRenderPipelineAsset>(Pipeline);
-            AssetLoader.LoadedScene scene = loader.LoadScene(Scene);
+            AssetLoader.LoadedScene scene = LoadSample(floor: true);
             GameObject water = scene.Find("AR Water");
             Assert.That(water.activeSelf, Is.False, "hidden until placed");
 
