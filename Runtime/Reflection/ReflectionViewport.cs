@@ -37,8 +37,8 @@ namespace SailingPlus.ARWater
                 size = full;
                 return;
             }
-            int lo = Math.Max(0, (int)Math.Floor(Clamp01(min) * (double)full) - Padding);
-            int hi = Math.Min(full, (int)Math.Ceiling(Clamp01(max) * (double)full) + Padding);
+            int lo = Math.Max(0, (int)Math.Floor(Mathf.Clamp01(min) * (double)full) - Padding);
+            int hi = Math.Min(full, (int)Math.Ceiling(Mathf.Clamp01(max) * (double)full) + Padding);
             int needed = Math.Max(1, hi - lo);
             int step = (full + GridCells - 1) / GridCells;
             int snapped = Math.Min(full, (needed + step - 1) / step * step);
@@ -85,7 +85,5 @@ namespace SailingPlus.ARWater
             ox = -(float)pixels.x / w;
             oy = -(float)pixels.y / h;
         }
-
-        static float Clamp01(float v) => v < 0f ? 0f : v > 1f ? 1f : v;
     }
 }

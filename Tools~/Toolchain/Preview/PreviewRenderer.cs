@@ -152,9 +152,8 @@ namespace SailingPlus.ARWater.Tools.Preview
             var camera = PhoneCamera(settings.Pose, settings.Width, settings.Height);
             // The package's components decide the frame (materials, keywords, the mirror, the background plane).
             Vector3 boatPlacement = settings.Ripples != null ? Scene.Boats.Single(b => b.Group == settings.Ripples.Boat).Position : default;
-            if (settings.Ripples != null) _blits ??= LavapipeBlits.Create(_gpu);
             var package = PackageFrame.Play(settings, camera, Scene.WaterCentre, Scene.WaterSize,
-                settings.EnvironmentDepth == EnvironmentDepthLevel.DepthTexture || RefractionDepth(settings), _waterPass, _causticsPass, _blits, boatPlacement);
+                settings.EnvironmentDepth == EnvironmentDepthLevel.DepthTexture || RefractionDepth(settings), _waterPass, _causticsPass, settings.Ripples != null ? Blits : null, boatPlacement);
             return Render(settings, camera, package, null);
         }
 
@@ -254,7 +253,7 @@ namespace SailingPlus.ARWater.Tools.Preview
             // WaterRipples' state as its shader left it on this device (the material's _RIPPLES came from the component).
             if (package.RippleTexture != null)
             {
-                water.SetTexture("_RippleTex", _blits.Image(package.RippleTexture));
+                water.SetTexture("_RippleTex", Blits.Image(package.RippleTexture));
                 // The frame's own simulation passes (the history before it is not this frame's work).
                 timings.Add(new PassTiming("ripple simulation (WaterRipples)", package.RippleMilliseconds));
                 result.RippleCells = (long)package.RippleTexture.width * package.RippleTexture.height;
