@@ -12,6 +12,8 @@ namespace SailingPlus.ARWater
     // each camera, where the real world's depth is in the depth buffer (EnvironmentDepth), it tests its depth nearer
     // the camera by the water's Edge Softness, as the water does: the quad lies under the real ground; and it draws
     // before the virtual opaques, so that test meets only the real ground (CausticsPlacement.DrawQueue).
+    // In Edit Mode too; there it stays where it was placed (Play Mode puts it under the water every frame).
+    [ExecuteAlways]
     [DisallowMultipleComponent]
     [RequireComponent(typeof(MeshFilter), typeof(MeshRenderer))]
     [AddComponentMenu("Sailing+/AR Water/Caustics Plane")]
@@ -50,6 +52,10 @@ namespace SailingPlus.ARWater
             _onFlowUpdated ??= OnFlowUpdated;
             _onBeginCameraRendering ??= OnBeginCameraRendering;
             RenderPipelineManager.beginCameraRendering += _onBeginCameraRendering;
+#if UNITY_EDITOR
+            _editModeSave ??= new EditModeSave(Release, PutBackAfterSave);
+            _editModeSave.Enable();
+#endif
             _dirty = true;
             Bind();
         }
@@ -57,7 +63,17 @@ namespace SailingPlus.ARWater
         void OnDisable()
         {
             RenderPipelineManager.beginCameraRendering -= _onBeginCameraRendering;
+#if UNITY_EDITOR
+            _editModeSave.Disable();
+#endif
             Unbind();
+            Release();
+            _report.Reset();
+        }
+
+        // The renderer's own mesh, material and enabled state back; the copies destroyed.
+        void Release()
+        {
             if (_renderer != null)
             {
                 if (_instance != null && _renderer.sharedMaterial == _instance) _renderer.sharedMaterial = _originalMaterial;
@@ -69,11 +85,20 @@ namespace SailingPlus.ARWater
             _instance = null;
             _template = null;
             _mesh = null;
-            _report.Reset();
         }
 
         void Update()
         {
+#if UNITY_EDITOR
+            _editModeSave.PutBack();
+#endif
+            // A material the renderer was given since (AddComponent, then the material) is its own again.
+            Material assigned = _renderer.sharedMaterial;
+            if (assigned != _instance && assigned != _originalMaterial)
+            {
+                _originalMaterial = assigned;
+                _dirty = true;
+            }
             // Rebinding only when the reference changes: no GetComponent per frame.
             if (_dirty) Bind();
 #if UNITY_EDITOR
@@ -85,11 +110,19 @@ namespace SailingPlus.ARWater
         // The material asset edited in Play Mode (the inspector marks it dirty) reaches the runtime copy; the flow
         // values the water pushes each frame are written over it again. Editor only.
         MaterialEdits _templateEdits;
+        EditModeSave _editModeSave;
 
         void SyncTemplateEdits()
         {
             if (_template == null || _instance == null || !_templateEdits.Changed(_template)) return;
             _instance.CopyPropertiesFromMaterial(_template);
+        }
+
+        void PutBackAfterSave()
+        {
+            _dirty = true;
+            Bind();
+            if (_source != null && _source.isReady) OnFlowUpdated(_source);
         }
 #endif
 
@@ -123,7 +156,8 @@ namespace SailingPlus.ARWater
             }
 
             int problem = _source == null ? 1 : _template == null ? 2 : 0;
-            if (_report.Changed(problem))
+            // In Edit Mode the inspector shows it; the console would repeat it after every script reload.
+            if (Application.isPlaying && _report.Changed(problem))
                 _report.Report(problem, problem == 1 ? "No WaterSurface to follow: set one, or put the caustics under the water. Caustics are off."
                     : problem == 2 ? "No caustics material: assign one on the CausticsPlane or its MeshRenderer. Caustics are off." : null, this);
             if (problem != 0) _renderer.enabled = false;
@@ -146,12 +180,16 @@ namespace SailingPlus.ARWater
 
             Transform waterTransform = water.transform;
             Transform t = transform;
-            t.SetPositionAndRotation(CausticsPlacement.PlanePosition(waterTransform.position, waterTransform.up), waterTransform.rotation);
+            // In Edit Mode a written transform would be saved with the scene (and differ from a prefab by rounding).
+            if (Application.isPlaying)
+                t.SetPositionAndRotation(CausticsPlacement.PlanePosition(waterTransform.position, waterTransform.up), waterTransform.rotation);
 
             // The water's world size in this plane's own units: right under any parent, not only under the water.
             Vector2 size = CausticsPlacement.MeshSize(water.worldSize, t.lossyScale);
-            if (_mesh == null || _meshSize != size)
+            Mesh assigned = _filter.sharedMesh;
+            if (_mesh == null || assigned != _mesh || _meshSize != size)
             {
+                if (assigned != _mesh) _originalMesh = assigned;
                 if (_mesh == null) _mesh = QuadMesh.Create("Sailing+ AR Water Caustics", QuadMesh.Horizontal(size));
                 else QuadMesh.Apply(_mesh, QuadMesh.Horizontal(size));
                 _meshSize = size;

@@ -80,5 +80,12 @@ namespace SailingPlus.ARWater
                 effects.caustics = false;
             return effects;
         }
+
+        // Edit Mode renders no reflection camera: the planar tier shows the analytic reflection there.
+        internal static WaterEffects InEditMode(WaterEffects effects)
+        {
+            if (effects.reflection == ReflectionMode.Planar) effects.reflection = ReflectionMode.Analytic;
+            return effects;
+        }
     }
 }

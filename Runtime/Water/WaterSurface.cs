@@ -7,7 +7,9 @@ namespace SailingPlus.ARWater
 {
     // The water plane: its transform's up and position define the plane, `size` its extent. It renders with a
     // runtime copy of the water material that it owns, pushes the flow phase to it every frame, sets its
-    // keywords from the quality tier and toggles, and gives the other components the plane.
+    // keywords from the quality tier and toggles, and gives the other components the plane. In Edit Mode too, with the
+    // analytic reflection (no second camera outside Play Mode).
+    [ExecuteAlways]
     [DisallowMultipleComponent]
     [RequireComponent(typeof(MeshFilter), typeof(MeshRenderer))]
     [AddComponentMenu("Sailing+/AR Water/Water Surface")]
@@ -131,6 +133,7 @@ namespace SailingPlus.ARWater
         ProblemReport _problemReport;
         ProblemReport _sourceReport;
         int _planarReflections;
+        bool _resolvedInPlayMode;
         readonly CameraDataCache _cameraData = new CameraDataCache();
         Action<ScriptableRenderContext, Camera> _onBeginCameraRendering;
 
@@ -162,10 +165,15 @@ namespace SailingPlus.ARWater
             _originalMesh = _filter.sharedMesh;
             _originalMaterial = _renderer.sharedMaterial;
             _dirty = true;
-            // Compiles every effect variant now rather than on the frame an effect is first switched on.
-            if (_shaderVariants != null && !_shaderVariants.isWarmedUp) _shaderVariants.WarmUp();
+            // Compiles every effect variant now rather than on the frame an effect is first switched on (the Editor
+            // compiles them as they are needed).
+            if (Application.isPlaying && _shaderVariants != null && !_shaderVariants.isWarmedUp) _shaderVariants.WarmUp();
             _onBeginCameraRendering ??= OnBeginCameraRendering;
             RenderPipelineManager.beginCameraRendering += _onBeginCameraRendering;
+#if UNITY_EDITOR
+            _editModeSave ??= new EditModeSave(TakeOutForSave, PutBackAfterSave);
+            _editModeSave.Enable();
+#endif
             // No report yet: a PlanarReflection on this object may enable after the water and register only then.
             Refresh();
         }
@@ -173,6 +181,9 @@ namespace SailingPlus.ARWater
         void OnDisable()
         {
             RenderPipelineManager.beginCameraRendering -= _onBeginCameraRendering;
+#if UNITY_EDITOR
+            _editModeSave.Disable();
+#endif
             ReleaseMaterial();
             ReleaseMesh();
             _cameraData.Clear();
@@ -186,19 +197,26 @@ namespace SailingPlus.ARWater
         void LateUpdate()
         {
 #if UNITY_EDITOR
+            _editModeSave.PutBack();
             SyncTemplateEdits();
 #endif
             Refresh();
-            // Every component enabled with the water has registered by the first LateUpdate.
-            if (_problemReport.Changed((int)_problems))
+            // Every component enabled with the water has registered by the first LateUpdate. In Edit Mode the
+            // inspector shows the problems; the console would repeat them after every script reload.
+            if (Application.isPlaying && _problemReport.Changed((int)_problems))
                 _problemReport.Report((int)_problems, WaterValidation.Describe(_problems), this);
             if (!isReady) return;
+            PushFrameValues();
+            flowUpdated?.Invoke(this);
+        }
+
+        void PushFrameValues()
+        {
             _instance.SetVector(ShaderIDs.FlowPhase, FlowBlock.Phase(Time.timeAsDouble, _instance));
             _instance.SetVector(ShaderIDs.CausticsPhase, FlowBlock.CausticsPhase(Time.timeAsDouble, _instance));
             // Per-metre tiling: the ripples keep their size when the water is resized or pinched.
             Vector2 metres = worldSize;
             _instance.SetVector(ShaderIDs.WaterSize, new Vector4(metres.x, metres.y, 0f, 0f));
-            flowUpdated?.Invoke(this);
         }
 
         #endregion
@@ -207,6 +225,14 @@ namespace SailingPlus.ARWater
 
         void Refresh()
         {
+            // What the renderer was given since (AddComponent, then a material and a mesh) is its own again.
+            Material assigned = _renderer.sharedMaterial;
+            if (assigned != _instance) _originalMaterial = assigned;
+            if (_mesh != null && _filter.sharedMesh != _mesh)
+            {
+                _originalMesh = _filter.sharedMesh;
+                _filter.sharedMesh = _mesh;
+            }
             Material template = _material != null ? _material : _originalMaterial;
             if (template != _template || (_instance == null && template != null))
             {
@@ -222,10 +248,14 @@ namespace SailingPlus.ARWater
                 _hasNormalMap = _template.GetTexture(ShaderIDs.NormalMap) != null;
             }
 
+            bool playing = Application.isPlaying;
+            if (playing != _resolvedInPlayMode) _dirty = true;
+            _resolvedInPlayMode = playing;
             Transform t = transform;
             WaterProblems problems = WaterValidation.Validate(_template != null, _hasFlowMap, _hasNormalMap, _size,
                 t.position, t.up, GraphicsSettings.currentRenderPipeline is UniversalRenderPipelineAsset,
                 _quality, _reflection, _planarReflections > 0);
+            if (!playing) problems = WaterValidation.InEditMode(problems);
             bool problemsChange = problems != _problems;
             if (problemsChange) _dirty = true;
             _problems = problems;
@@ -234,6 +264,7 @@ namespace SailingPlus.ARWater
             if (!_dirty) return;
             _dirty = false;
             WaterEffects effects = WaterEffects.Resolve(_quality, toggles, problems);
+            if (!playing) effects = WaterEffects.InEditMode(effects);
             bool effectsChange = !effects.Equals(_effects);
             _effects = effects;
             if (effectsChange) effectsChanged?.Invoke(this);
@@ -245,13 +276,31 @@ namespace SailingPlus.ARWater
         // The material asset edited in Play Mode (the inspector marks it dirty) reaches the runtime copy: its values
         // and keywords, then the component's own per-frame and per-camera values over them again. Editor only.
         MaterialEdits _templateEdits;
+        EditModeSave _editModeSave;
 
-        void SyncTemplateEdits()
+        bool SyncTemplateEdits()
         {
-            if (_template == null || _instance == null || !_templateEdits.Changed(_template)) return;
+            if (_template == null || _instance == null || !_templateEdits.Changed(_template)) return false;
             _instance.CopyPropertiesFromMaterial(_template);
             _keywordsApplied = false;
             _dirty = true;
+            return true;
+        }
+
+        // Before a save in Edit Mode: the renderer gets its own mesh and material back.
+        void TakeOutForSave()
+        {
+            ReleaseMaterial();
+            ReleaseMesh();
+        }
+
+        void PutBackAfterSave()
+        {
+            _dirty = true;
+            Refresh();
+            if (!isReady) return;
+            PushFrameValues();
+            flowUpdated?.Invoke(this);
         }
 #endif
 
@@ -300,6 +349,10 @@ namespace SailingPlus.ARWater
             if (!isReady) return;
             CameraType type = camera.cameraType;
             if (type != CameraType.Game && type != CameraType.SceneView) return;
+#if UNITY_EDITOR
+            // Edit Mode runs LateUpdate only when the scene changes; a material edit repaints the views.
+            if (!Application.isPlaying && SyncTemplateEdits()) PushFrameValues();
+#endif
 
             bool hasData = _cameraData.TryGet(camera, out UniversalAdditionalCameraData data);
             UniversalRenderPipelineAsset pipeline = UniversalRenderPipeline.asset;
@@ -331,7 +384,7 @@ namespace SailingPlus.ARWater
             bool depthChange = depth != _gameCameraDepth;
             _gameCameraDepth = depth;
             if (depthChange) environmentDepthChanged?.Invoke(this);
-            if (_effects.refraction && _sourceReport.Changed((int)source))
+            if (Application.isPlaying && _effects.refraction && _sourceReport.Changed((int)source))
                 _sourceReport.Report((int)source, RefractionRules.Describe(source), this, warning: source == RefractionSource.None);
         }
 

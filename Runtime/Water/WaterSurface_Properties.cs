@@ -100,7 +100,16 @@ namespace SailingPlus.ARWater
         #region Editor change validation
 
 #if UNITY_EDITOR
-        void OnValidate() => _dirty = true;
+        // A new size reaches the mesh at once (its vertices; assigning a mesh is not allowed in OnValidate).
+        void OnValidate()
+        {
+            _dirty = true;
+            if (_mesh != null && _meshSize != _size && WaterValidation.IsValidSize(_size))
+            {
+                QuadMesh.Apply(_mesh, QuadMesh.Horizontal(_size));
+                _meshSize = _size;
+            }
+        }
 #endif
 
         #endregion

@@ -59,6 +59,9 @@ namespace SailingPlus.ARWater
             return problems;
         }
 
+        // Edit Mode runs no PlanarReflection, so its absence is no problem there (WaterEffects.InEditMode).
+        public static WaterProblems InEditMode(WaterProblems problems) => problems & ~WaterProblems.MissingPlanarReflection;
+
         // One line per problem: what is wrong and what the water does about it.
         public static string Describe(WaterProblems problems)
         {

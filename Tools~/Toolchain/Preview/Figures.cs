@@ -103,6 +103,7 @@ namespace SailingPlus.ARWater.Tools.Preview
                 s.Effects.Caustics = false;
             });
             Add("ripples", "Ripples (WaterRipples): the ring of a tap and the white boat sailing in with its wake, every effect on", Ripples);
+            Add("edit_mode", "Edit Mode (the Scene and Game views outside Play Mode): the prefab as placed, every effect, the analytic reflection in place of the planar one", s => s.EditMode = true);
             Add("pose_close", "Close to the water (every effect)", s => s.Pose = CameraPath.Close);
             Add("pose_far", "Far from the water (every effect)", s => s.Pose = CameraPath.Far);
             Add("pose_down", "Looking down (every effect): the reflected background shows what lies under the camera", s => s.Pose = CameraPath.Down);

@@ -133,6 +133,8 @@ namespace SailingPlus.ARWater.Tools.Preview
         // URP asset "Depth Texture" (the sample's is on): with the opaque texture, copied After Opaques and the water's
         // leak test (_REFRACTION_DEPTH); off: the offset lookup may show virtual objects in front of the water.
         public bool DepthTexture = true;
+        // Outside Play Mode (the Editor's Scene and Game views): only the [ExecuteAlways] components run.
+        public bool EditMode;
         public int OpaqueDownsampling = 2;            // URP asset "Opaque Downsampling": 2x Bilinear is URP's default; 1 = none
         // ARWaterDepth's level for the AR camera: None = a phone without depth (the paper's); DepthBuffer = occlusion only
         // (the background writes the simulated depth image into the depth buffer); DepthTexture = also URP's depth

@@ -86,8 +86,8 @@ namespace SailingPlus.ARWater.Tools.Preview
             }
         }
 
-        // One emulated engine session in Play Mode (the engine reset first): every message logged, and the cameras each
-        // frame rendered. Disposing it stops listening and puts back the camera renderer it replaced.
+        // One emulated engine session in Play Mode, or in Edit Mode (the engine reset first): every message logged, and
+        // the cameras each frame rendered. Disposing it stops listening and puts back the camera renderer it replaced.
         public sealed class Session : IDisposable
         {
             readonly Recorder _recorder = new Recorder();
@@ -97,11 +97,12 @@ namespace SailingPlus.ARWater.Tools.Preview
 
             public readonly List<(int Frame, LogType Type, string Message)> Log = new List<(int, LogType, string)>();
 
-            public Session()
+            public Session(bool playMode = true)
             {
                 _savedRenderer = RenderLoop.cameraRenderer;
                 Engine.Reset();
-                PlayModeEntry.Enter();
+                if (playMode) PlayModeEntry.Enter();
+                else Engine.isPlaying = false;
                 _log = (type, message, context) => Log.Add((Time.frameCount, type, message));
                 Logging.written += _log;
                 RenderLoop.cameraRenderer = _recorder;
@@ -205,7 +206,7 @@ namespace SailingPlus.ARWater.Tools.Preview
             ShaderPass waterPass, ShaderPass causticsPass, LavapipeBlits blits = null, Vector3 boatPlacement = default)
         {
             if (s.Ripples != null && blits == null) throw new ArgumentException("ripples need LavapipeBlits to run their shader", nameof(blits));
-            using var session = new Session();
+            using var session = new Session(playMode: !s.EditMode);
             Screen.SetSize(s.Width, s.Height);
             var rendererData = ScriptableObject.CreateInstance<UniversalRendererData>();
             UniversalRenderPipelineAsset pipeline = UniversalRenderPipelineAsset.Create(rendererData);

@@ -13,6 +13,10 @@ namespace UnityEditor
         // Seconds since the Editor started: here, since the emulation was loaded.
         public static double timeSinceStartup => s_SinceStartup.Elapsed.TotalSeconds;
 
+        // Asks for one run of the player loop in Edit Mode. The emulation runs it on every frame a test or the
+        // preview steps, so there is nothing to queue.
+        public static void QueuePlayerLoopUpdate() { }
+
         // Finds the static [MenuItem(path)] method in the loaded assemblies and calls it (with a MenuCommand whose
         // context is null, as the main menu passes, where it takes one). A [MenuItem(path, true)] validate function
         // that returns false disables the item: it is not run and the call returns false, as for a path no

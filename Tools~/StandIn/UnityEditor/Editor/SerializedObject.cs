@@ -86,6 +86,9 @@ namespace UnityEditor
             m_Modified = false;
             if (m_Target is TagManagerAsset tagManager) tagManager.Apply();
             EditorUtility.SetDirty(m_Target);
+            // A value changed in the Inspector: Unity calls OnValidate (Scripting Reference, MonoBehaviour.OnValidate).
+            if (m_Target is MonoBehaviour m) Messages.Send(m, Messages.OnValidate);
+            else if (m_Target is ScriptableObject so) ScriptableObjects.Send(so, Messages.OnValidate);
             return true;
         }
 

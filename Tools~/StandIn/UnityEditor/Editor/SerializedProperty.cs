@@ -76,6 +76,21 @@ namespace UnityEditor
             }
         }
 
+        public Vector2 vector2Value
+        {
+            get
+            {
+                if (m_Type == typeof(Vector2)) return (Vector2)m_Get();
+                Wrong("vector2");
+                return default;
+            }
+            set
+            {
+                if (m_Type == typeof(Vector2)) m_Set(value);
+                else Wrong("vector2");
+            }
+        }
+
         // Unity refuses an object of the wrong type (the field keeps its value).
         public Object objectReferenceValue
         {
