@@ -70,8 +70,8 @@ namespace SailingPlus.ARWater.Samples.ARWaterDemo
 
             Touch touch = touches[0];
             if (touch.phase != TouchPhase.Ended || !touch.isTap) return;
-            // A tap on the effects panel's buttons is not a tap on the scene behind them.
-            if (_panel != null && _panel.Covers(touch.screenPosition)) return;
+            // A tap on the effects panel (begun there, or ending there) is not a tap on the scene behind it.
+            if (_panel != null && (_panel.Owns(touch.touchId) || _panel.Covers(touch.screenPosition))) return;
             TryPlace(touch.screenPosition);
         }
 

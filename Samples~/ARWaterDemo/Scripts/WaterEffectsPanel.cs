@@ -1,27 +1,34 @@
 using System.Text;
 using UnityEngine;
+using UnityEngine.InputSystem.EnhancedTouch;
+using UnityEngine.InputSystem.Utilities;
+using Touch = UnityEngine.InputSystem.EnhancedTouch.Touch;
+using TouchPhase = UnityEngine.InputSystem.TouchPhase;
 
 namespace SailingPlus.ARWater.Samples.ARWaterDemo
 {
-    // An IMGUI panel at the right edge of the screen: the water's quality tier and each effect (distortion,
-    // refraction, reflection mode, caustics), so their frame-time cost can be compared as in the paper's
-    // Table 1, and a line saying what actually runs (the tier caps what the toggles ask for). IMGUI gets input
-    // at run time only with Active Input Handling "Both" (README, "Build to an Android phone").
+    // A panel at the right edge of the screen: the water's quality tier and each effect (distortion, refraction,
+    // reflection mode, caustics), so their frame-time cost can be compared as in the paper's Table 1, and a line
+    // saying what actually runs (the tier caps what the toggles ask for). IMGUI only draws it: presses come from the
+    // Input System (EnhancedTouch), so it works with Active Input Handling "Input System Package (New)" alone, where
+    // OnGUI gets no input events. A touch presses the button under it once, when it begins.
     public sealed partial class WaterEffectsPanel : MonoBehaviour
     {
-        // Built once: GUI.Toolbar with GUIContent[] converts nothing per call.
+        // Built once: GUI.Toggle with GUIContent converts nothing per call.
         static readonly GUIContent[] s_Quality = { new GUIContent("Low"), new GUIContent("Medium"), new GUIContent("High") };
         static readonly GUIContent[] s_OffOn = { new GUIContent("Off"), new GUIContent("On") };
         static readonly GUIContent[] s_Reflection = { new GUIContent("Off"), new GUIContent("Planar"), new GUIContent("Analytic") };
         static readonly GUIContent s_Collapse = new GUIContent("Water effects: hide");
         static readonly GUIContent s_Expand = new GUIContent("Water effects: show");
 
-        // Header, five setting rows, then two lines of status.
-        const int SettingRows = 5;
-        const float StatusRows = 2f;
+        // Touches that began on the panel, kept until they are gone, so TapToPlace ignores them even where the
+        // panel changed under the finger (the header collapses it). Fixed size: no allocation per touch.
+        readonly int[] _ownTouches = new int[8];
+        int _ownTouchCount;
 
         bool _expanded;
-        Rect _panel;
+        PanelLayout _layout;
+        bool _hasLayout;
         int _fontSize;
         GUIStyle _button;
         GUIStyle _label;
@@ -39,19 +46,42 @@ namespace SailingPlus.ARWater.Samples.ARWaterDemo
             _expanded = _startExpanded;
         }
 
-        void OnDisable() => _panel = Rect.zero;
+        void OnEnable() => EnhancedTouchSupport.Enable();
 
-        // True when a screen position (pixels, origin bottom left, as touches report it) lies on the panel, so
-        // TapToPlace can ignore a tap that was meant for a button.
-        public bool Covers(Vector2 screenPosition)
+        void OnDisable()
         {
-            if (!isActiveAndEnabled) return false;
-            return _panel.Contains(new Vector2(screenPosition.x, Screen.height - screenPosition.y));
+            _hasLayout = false;
+            _ownTouchCount = 0;
+            // Balances the Enable above; the Input System counts the calls.
+            EnhancedTouchSupport.Disable();
         }
+
+        // True when a screen position (pixels, origin bottom left, as touches report it) lies on the panel.
+        public bool Covers(Vector2 screenPosition)
+            => isActiveAndEnabled && _hasLayout
+               && _layout.panel.Contains(PanelLayout.GuiPoint(screenPosition, Screen.height));
+
+        // True for a touch that began on the panel (until it is gone): TapToPlace leaves it alone.
+        internal bool Owns(int touchId)
+        {
+            for (int i = 0; i < _ownTouchCount; i++)
+                if (_ownTouches[i] == touchId) return true;
+            return false;
+        }
+
+        PanelLayout CurrentLayout() => PanelLayout.Compute(Screen.safeArea, Screen.width, Screen.height, _textSize, _expanded);
 
         void Update()
         {
-            if (_water == null) return;
+            if (_water == null)
+            {
+                _hasLayout = false;
+                return;
+            }
+            _layout = CurrentLayout();
+            _hasLayout = true;
+            Press(Touch.activeTouches);
+
             // The status string is rebuilt only when what runs changes, so reading it each frame allocates nothing.
             bool ready = _water.isReady;
             WaterEffects effects = _water.effects;
@@ -64,60 +94,69 @@ namespace SailingPlus.ARWater.Samples.ARWaterDemo
             _status = Describe(ready, effects, source);
         }
 
+        // Each touch that begins on a button presses it once; touches that end are forgotten the frame after.
+        void Press(ReadOnlyArray<Touch> touches)
+        {
+            for (int i = _ownTouchCount - 1; i >= 0; i--)
+                if (!IsActive(touches, _ownTouches[i])) _ownTouches[i] = _ownTouches[--_ownTouchCount];
+            for (int i = 0; i < touches.Count; i++)
+            {
+                Touch touch = touches[i];
+                if (touch.phase != TouchPhase.Began) continue;
+                PanelLayout.Part part = _layout.HitTest(PanelLayout.GuiPoint(touch.screenPosition, Screen.height), out Setting setting, out int choice);
+                if (part == PanelLayout.Part.None) continue;
+                if (_ownTouchCount < _ownTouches.Length) _ownTouches[_ownTouchCount++] = touch.touchId;
+                if (part == PanelLayout.Part.Header)
+                {
+                    _expanded = !_expanded;
+                    _layout = CurrentLayout();
+                }
+                else if (part == PanelLayout.Part.Choice) Select(setting, choice);
+            }
+        }
+
+        static bool IsActive(ReadOnlyArray<Touch> touches, int touchId)
+        {
+            for (int i = 0; i < touches.Count; i++)
+                if (touches[i].touchId == touchId) return true;
+            return false;
+        }
+
+        // Draws only: what the GUI controls return is ignored (with Active Input Handling "Both" they would see the
+        // same press the Input System already delivered to Update).
         void OnGUI()
         {
-            if (_water == null)
+            if (_water == null) return;
+            PanelLayout layout = CurrentLayout();
+            if (_button == null || layout.fontSize != _fontSize)
             {
-                _panel = Rect.zero;
-                return;
-            }
-            int fontSize = Mathf.Max(12, Mathf.RoundToInt(Mathf.Min(Screen.width, Screen.height) * _textSize));
-            if (_button == null || fontSize != _fontSize)
-            {
-                _fontSize = fontSize;
-                _button = new GUIStyle(GUI.skin.button) { fontSize = fontSize };
-                _label = new GUIStyle(GUI.skin.label) { fontSize = fontSize, alignment = TextAnchor.MiddleLeft, wordWrap = true };
+                _fontSize = layout.fontSize;
+                _button = new GUIStyle(GUI.skin.button) { fontSize = _fontSize };
+                _label = new GUIStyle(GUI.skin.label) { fontSize = _fontSize, alignment = TextAnchor.MiddleLeft, wordWrap = true };
             }
 
-            // Right edge of the safe area, centred vertically: clear of the frame-time overlay (top left) and
-            // the hints (bottom). Screen.safeArea has its origin at the bottom left, GUI at the top left.
-            Rect safe = Screen.safeArea;
-            float margin = fontSize * 0.5f;
-            float row = fontSize * 2f;
-            float width = Mathf.Min(fontSize * 19f, safe.width - 2f * margin);
-            float height = _expanded ? row * (1 + SettingRows + StatusRows) + margin * 2f : row + margin * 2f;
-            float safeTop = Screen.height - safe.yMax;
-            float top = Mathf.Max(safeTop + margin, safeTop + (safe.height - height) * 0.5f);
-            _panel = new Rect(safe.xMax - margin - width, top, width, height);
+            GUI.Box(layout.panel, string.Empty);
+            GUI.Button(layout.header, _expanded ? s_Collapse : s_Expand, _button);
+            if (!layout.expanded) return;
 
-            GUI.Box(_panel, string.Empty);
-            float x = _panel.x + margin, y = _panel.y + margin, inner = width - 2f * margin;
-            if (GUI.Button(new Rect(x, y, inner, row * 0.9f), _expanded ? s_Collapse : s_Expand, _button)) _expanded = !_expanded;
-            if (!_expanded) return;
+            Row(layout, Setting.Quality, "Quality", s_Quality);
+            Row(layout, Setting.Distortion, "Distortion", s_OffOn);
+            Row(layout, Setting.Refraction, "Refraction", s_OffOn);
+            Row(layout, Setting.Reflection, "Reflection", s_Reflection);
+            Row(layout, Setting.Caustics, "Caustics", s_OffOn);
 
-            float caption = Mathf.Min(fontSize * 5.5f, inner * 0.35f);
-            var captionRect = new Rect(x, y, caption, row * 0.9f);
-            var choiceRect = new Rect(x + caption, y, inner - caption, row * 0.9f);
-
-            Row(Setting.Quality, "Quality", s_Quality, ref captionRect, ref choiceRect, row);
-            Row(Setting.Distortion, "Distortion", s_OffOn, ref captionRect, ref choiceRect, row);
-            Row(Setting.Refraction, "Refraction", s_OffOn, ref captionRect, ref choiceRect, row);
-            Row(Setting.Reflection, "Reflection", s_Reflection, ref captionRect, ref choiceRect, row);
-            Row(Setting.Caustics, "Caustics", s_OffOn, ref captionRect, ref choiceRect, row);
-
-            GUI.Label(new Rect(x, captionRect.yMax + row * 0.1f, inner, row * StatusRows), _status, _label);
+            GUI.Label(layout.Status, _status, _label);
         }
 
-        // One setting's row: its caption and a toolbar of its choices, which Select applies.
-        void Row(Setting setting, string caption, GUIContent[] choices, ref Rect captionRect, ref Rect choiceRect, float row)
+        // One setting's row: its caption and its choices, the selected one drawn pressed.
+        void Row(in PanelLayout layout, Setting setting, string caption, GUIContent[] choices)
         {
-            captionRect.y += row;
-            choiceRect.y += row;
-            GUI.Label(captionRect, caption, _label);
-            Select(setting, GUI.Toolbar(choiceRect, Selected(setting), choices, _button));
+            GUI.Label(layout.Caption(setting), caption, _label);
+            int selected = Selected(setting);
+            for (int i = 0; i < choices.Length; i++) GUI.Toggle(layout.Choice(setting, i), i == selected, choices[i], _button);
         }
 
-        // The choice a setting's toolbar shows: the quality tier (Low, Medium, High), Off/On, or the reflection mode
+        // The choice a setting's row shows: the quality tier (Low, Medium, High), Off/On, or the reflection mode
         // (Off, Planar, Analytic), as the water has it now. -1 without a water.
         public int Selected(Setting setting)
         {
@@ -133,8 +172,8 @@ namespace SailingPlus.ARWater.Samples.ARWaterDemo
             }
         }
 
-        // What a press on a setting's toolbar does: the water takes the choice if it differs (each setter rebuilds the
-        // material's keywords). Choices outside the toolbar's are ignored, as the toolbar cannot produce them.
+        // What a press on a setting's button does: the water takes the choice if it differs (each setter rebuilds the
+        // material's keywords). Choices outside the row's are ignored, as no button produces them.
         public void Select(Setting setting, int choice)
         {
             if (_water == null || choice == Selected(setting) || choice < 0) return;

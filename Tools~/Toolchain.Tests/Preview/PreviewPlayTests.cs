@@ -106,7 +106,7 @@ namespace SailingPlus.ARWater.Tools.Tests.Preview
                 Assert.That(animation.DelaysSeconds.All(d => Math.Abs(d - 0.1) < 1e-9), Is.True, "10 fps");
 
                 Assert.That(log.Where(l => l.Contains(") Error:") || l.Contains(") Warning:") || l.Contains(") Exception:") || l.Contains(") Assert:")), Is.Empty);
-                Assert.That(log.Count(l => l.Contains("event: panel: ")), Is.EqualTo(11), "each effect off and on, the reflection's three modes, two quality tiers");
+                Assert.That(log.Count(l => l.Contains("event: panel: ")), Is.EqualTo(13), "the header hiding and showing the panel, each effect off and on, the reflection's three modes, two quality tiers");
                 Assert.That(log, Does.Contain("water first drawn at frame " + tapEnd), "the tap placed the water on the frame it ended");
             }
             finally

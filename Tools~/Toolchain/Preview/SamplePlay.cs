@@ -38,7 +38,7 @@ namespace SailingPlus.ARWater.Tools.Preview
     // preview --play: the sample scene (Samples~/ARWaterDemo) played in one session of the emulated engine. The
     // simulated phone (ARSimulation) supports AR, finds the preview room's floor, films it from a fixed pose (the
     // preview's default one: what TrackedPoseDriver would apply from the device pose, which the emulation has no
-    // tracking for); the script taps the floor, pinches and presses each of the effects panel's choices in turn.
+    // tracking for); the script taps the floor, pinches and taps each of the effects panel's choices in turn (touches on its buttons).
     // Every rendered frame draws what the live components set (PackageFrame.Session.Capture), including
     // ARCameraFeed's feed readers and ARWaterDepth's level; the sample's own scripts decide everything else.
     public static class SamplePlay
@@ -191,10 +191,15 @@ namespace SailingPlus.ARWater.Tools.Preview
         }
 
         // The default script: a tap on the floor at `tap` once the floor is found, a pinch that makes the water about
-        // 1.3 times larger, then every choice of the effects panel in turn, spread over the rest of the run.
+        // 1.3 times larger, then every choice of the effects panel in turn, spread over the rest of the run (the panel hidden
+        // by its header before the tap, shown again before its choices).
         public static List<ScriptedEvent> DefaultScript(int frames, Vector2 tap, int screenWidth)
         {
             var events = new List<ScriptedEvent>();
+            // The effects panel first hidden by its header, as a user would to see the floor behind it (expanded, it
+            // covers the middle of the screen), and shown again after the ring.
+            events.Add(new ScriptedEvent { Frame = 5, Kind = "panel", Description = "Water effects: hide (finger 3 down and up on the panel's header)",
+                Apply = s => PressPanelHeader(s.Panel) });
             int tapFrame = 15;
             events.Add(new ScriptedEvent { Frame = tapFrame, Kind = "tap", Screen = tap, Description = $"finger 0 down at ({tap.x:0}, {tap.y:0})",
                 Apply = s => SimulatedTouchscreen.BeginTouch(0, tap) });
@@ -227,7 +232,11 @@ namespace SailingPlus.ARWater.Tools.Preview
             events.Add(new ScriptedEvent { Frame = ringFrame + 2, Kind = "ring", Screen = ring, Description = "finger 0 up: a tap on the placed water",
                 Apply = s => SimulatedTouchscreen.EndTouch(0, ring) });
 
-            // Each effect off and on again (the reflection through its three modes), then the quality tiers.
+            events.Add(new ScriptedEvent { Frame = ringFrame + 5, Kind = "panel", Description = "Water effects: show (finger 3 down and up on the panel's header)",
+                Apply = s => PressPanelHeader(s.Panel) });
+
+            // Each effect off and on again (the reflection through its three modes), then the quality tiers: taps on the
+            // panel's buttons.
             var presses = new (WaterEffectsPanel.Setting Setting, int Choice, string Name)[]
             {
                 (WaterEffectsPanel.Setting.Distortion, 0, "Distortion: Off"), (WaterEffectsPanel.Setting.Distortion, 1, "Distortion: On"),
@@ -242,10 +251,25 @@ namespace SailingPlus.ARWater.Tools.Preview
             {
                 var p = presses[i];
                 int frame = first + (int)Math.Round((double)(last - first) * i / Math.Max(1, presses.Length - 1));
-                events.Add(new ScriptedEvent { Frame = frame, Kind = "panel", Description = p.Name + " (the panel's button action, WaterEffectsPanel.Select)",
-                    Apply = s => s.Panel.Select(p.Setting, p.Choice) });
+                events.Add(new ScriptedEvent { Frame = frame, Kind = "panel", Description = p.Name + " (finger 3 down and up on the panel's button)",
+                    Apply = s => PressPanel(s.Panel, p.Setting, p.Choice) });
             }
             return events;
+        }
+
+        // A tap on a choice's button or the header where the panel draws it now (its layout, GUI origin top left, in touch
+        // coordinates: origin bottom left); the panel presses it through the Input System when the touch begins.
+        static void PressPanel(WaterEffectsPanel panel, WaterEffectsPanel.Setting setting, int choice) => TapGui(Layout(panel).Choice(setting, choice));
+
+        static void PressPanelHeader(WaterEffectsPanel panel) => TapGui(Layout(panel).header);
+
+        static PanelLayout Layout(WaterEffectsPanel panel) => PanelLayout.Compute(Screen.safeArea, Screen.width, Screen.height, panel.textSize, panel.isExpanded);
+
+        static void TapGui(Rect button)
+        {
+            var at = new Vector2(button.center.x, Screen.height - button.center.y);
+            SimulatedTouchscreen.BeginTouch(3, at);
+            SimulatedTouchscreen.EndTouch(3, at);
         }
 
         // The frame's settings where the live scene has them: the URP asset's textures, ARCameraFeed's scale,

@@ -7,6 +7,6 @@ namespace UnityEngine
         public static void Label(Rect position, string text, GUIStyle style) => throw StandInEngine.Missing();
         public static void Box(Rect position, string text) => throw StandInEngine.Missing();
         public static bool Button(Rect position, GUIContent content, GUIStyle style) => throw StandInEngine.Missing();
-        public static int Toolbar(Rect position, int selected, GUIContent[] contents, GUIStyle style) => throw StandInEngine.Missing();
+        public static bool Toggle(Rect position, bool value, GUIContent content, GUIStyle style) => throw StandInEngine.Missing();
     }
 }
