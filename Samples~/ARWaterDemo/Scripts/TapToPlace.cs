@@ -11,7 +11,10 @@ namespace SailingPlus.ARWater.Samples.ARWaterDemo
     // Tap a detected horizontal plane to move the target there. A tap is a touch the Input System recognises
     // as one (short, without moving far) in a gesture that never had a second finger, so ending a pinch
     // does not move the target. Once placed, a tap on the water itself drops a ring where the target has a
-    // WaterRipples (WaterRipples.Drop), and a tap beside it moves it.
+    // WaterRipples (WaterRipples.Drop), and a tap beside it moves it. The detected planes (the AR Plane
+    // Manager's prefab) show while placing and hide once placed, as AR Foundation's samples hide them (each
+    // trackable's GameObject inactive; detection keeps running, so raycasts still hit them); touching and holding
+    // shows them again until the next tap places the target.
     public sealed partial class TapToPlace : MonoBehaviour
     {
         const string HintNoRaycastManager = "Tap To Place needs an AR Raycast Manager (on the XR Origin).";
@@ -22,7 +25,11 @@ namespace SailingPlus.ARWater.Samples.ARWaterDemo
         const string HintTapToPlace = "Tap a surface to place the water.";
         const string HintMissed = "No surface there. Tap on a detected surface.";
         const string HintNotHorizontal = "That surface is not level. Tap a floor or a table.";
-        const string HintPlaced = "Tap to move the water, pinch to resize it.";
+        const string HintPlaced = "Tap to move the water, pinch to resize it, touch and hold to place it again.";
+        const string HintPlaceAgain = "Tap a surface to place the water again.";
+
+        // How far (pixels) a held finger may drift and still count as holding still.
+        const float HoldSlop = 12f;
 
         enum TapResult { None, Missed, NotHorizontal }
 
@@ -33,6 +40,10 @@ namespace SailingPlus.ARWater.Samples.ARWaterDemo
         readonly List<ARRaycastHit> _hits = new List<ARRaycastHit>(8);
         int _maxTouchesInGesture;
         bool _placed;
+        bool _placingAgain;
+        bool _planesShown = true;
+        int _heldTouchId = -1;
+        float _heldSeconds;
         TapResult _lastTap;
         string _hint;
         GUIStyle _hintStyle;
@@ -53,12 +64,21 @@ namespace SailingPlus.ARWater.Samples.ARWaterDemo
         {
             // Balances the Enable above; the Input System counts the calls.
             EnhancedTouchSupport.Disable();
+            // The planes are the plane manager's: shown again as it made them.
+            ShowPlanes(true);
+            _heldTouchId = -1;
         }
 
         void Update()
         {
             _hint = CurrentHint();
+            HandleTouches();
+            // After the touches: the frame that places the target already draws no planes.
+            ShowPlanes(!_hidePlanesWhenPlaced || !_placed || _placingAgain);
+        }
 
+        void HandleTouches()
+        {
             var touches = Touch.activeTouches;
             if (touches.Count == 0)
             {
@@ -69,10 +89,54 @@ namespace SailingPlus.ARWater.Samples.ARWaterDemo
             if (_maxTouchesInGesture != 1) return;
 
             Touch touch = touches[0];
-            if (touch.phase != TouchPhase.Ended || !touch.isTap) return;
-            // A tap on the effects panel (begun there, or ending there) is not a tap on the scene behind it.
+            // A touch on the effects panel (begun there, or ending there) is not a touch on the scene behind it.
             if (_panel != null && (_panel.Owns(touch.touchId) || _panel.Covers(touch.screenPosition))) return;
+            if (touch.inProgress)
+            {
+                Hold(touch);
+                return;
+            }
+            if (touch.phase != TouchPhase.Ended || !touch.isTap) return;
             TryPlace(touch.screenPosition);
+        }
+
+        // A finger held still for replaceHoldSeconds once the target is placed asks to place it again (once per touch).
+        void Hold(Touch touch)
+        {
+            if (touch.touchId != _heldTouchId)
+            {
+                _heldTouchId = touch.touchId;
+                _heldSeconds = 0f;
+                return;
+            }
+            if (_heldSeconds < 0f) return;
+            if ((touch.screenPosition - touch.startScreenPosition).sqrMagnitude > HoldSlop * HoldSlop)
+            {
+                _heldSeconds = -1f;
+                return;
+            }
+            _heldSeconds += Time.unscaledDeltaTime;
+            if (_heldSeconds < _replaceHoldSeconds) return;
+            _heldSeconds = -1f;
+            if (_placed) PlaceAgain();
+        }
+
+        // Shows the detected planes again; the next tap on one places the target there (the target stays where it is
+        // until then).
+        public void PlaceAgain()
+        {
+            _placingAgain = true;
+            _lastTap = TapResult.None;
+        }
+
+        // Each plane's GameObject active or not, only where that changes; while hidden, planes found since come in
+        // active and are hidden too (the trackables enumerate without allocating).
+        void ShowPlanes(bool show)
+        {
+            if (_planeManager == null || (show && _planesShown)) return;
+            _planesShown = show;
+            foreach (ARPlane plane in _planeManager.trackables)
+                if (plane != null && plane.gameObject.activeSelf != show) plane.gameObject.SetActive(show);
         }
 
         void TryPlace(Vector2 screenPosition)
@@ -86,7 +150,7 @@ namespace SailingPlus.ARWater.Samples.ARWaterDemo
             // Closest hit first. Vertical and tilted planes are skipped: water needs a level surface.
             Pose pose = _hits[0].pose;
             // A tap on the placed water makes a ring (false when the point is beside the water or ripples are off).
-            if (_placed && _target.gameObject.activeInHierarchy && _target.TryGetComponent(out WaterRipples ripples)
+            if (_placed && !_placingAgain && _target.gameObject.activeInHierarchy && _target.TryGetComponent(out WaterRipples ripples)
                 && ripples.Drop(pose.position, TapRingHeight))
             {
                 _lastTap = TapResult.None;
@@ -100,6 +164,7 @@ namespace SailingPlus.ARWater.Samples.ARWaterDemo
             _target.SetPositionAndRotation(pose.position, pose.rotation);
             if (!_target.gameObject.activeSelf) _target.gameObject.SetActive(true);
             _placed = true;
+            _placingAgain = false;
             _lastTap = TapResult.None;
             placed?.Invoke(pose);
         }
@@ -112,6 +177,7 @@ namespace SailingPlus.ARWater.Samples.ARWaterDemo
             if (_raycastManager.subsystem == null) return HintARNotRunning;
             if (_lastTap == TapResult.Missed) return HintMissed;
             if (_lastTap == TapResult.NotHorizontal) return HintNotHorizontal;
+            if (_placingAgain) return HintPlaceAgain;
             if (_placed) return HintPlaced;
             if (_planeManager != null)
             {

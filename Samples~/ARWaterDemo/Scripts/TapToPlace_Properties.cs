@@ -27,6 +27,12 @@ namespace SailingPlus.ARWater.Samples.ARWaterDemo
         [SerializeField, Tooltip("Optional: taps on this panel's buttons do not move the target.")]
         WaterEffectsPanel _panel = default;
 
+        [SerializeField, Tooltip("Hide the AR Plane Manager's planes once the target is placed (shown again to place it again).")]
+        bool _hidePlanesWhenPlaced = true;
+
+        [SerializeField, Range(0.3f, 2f), Tooltip("Seconds a finger held still takes to ask for placing the target again.")]
+        float _replaceHoldSeconds = 0.6f;
+
         public ARRaycastManager raycastManager { get => _raycastManager; set => _raycastManager = value; }
         public ARPlaneManager planeManager { get => _planeManager; set => _planeManager = value; }
         public Transform target { get => _target; set => _target = value; }
@@ -34,9 +40,14 @@ namespace SailingPlus.ARWater.Samples.ARWaterDemo
         public float maxTiltDegrees { get => _maxTiltDegrees; set => _maxTiltDegrees = value; }
         public bool showHints { get => _showHints; set => _showHints = value; }
         public WaterEffectsPanel panel { get => _panel; set => _panel = value; }
+        public bool hidePlanesWhenPlaced { get => _hidePlanesWhenPlaced; set => _hidePlanesWhenPlaced = value; }
+        public float replaceHoldSeconds { get => _replaceHoldSeconds; set => _replaceHoldSeconds = value; }
 
         // True once a tap has put the target on a surface.
         public bool isPlaced => _placed;
+
+        // True between PlaceAgain (a touch held still) and the tap that places the target again.
+        public bool isPlacingAgain => _placingAgain;
 
         // What the user should do next (null when there is nothing to say). Constant strings: reading it
         // every frame does not allocate.

@@ -7,7 +7,8 @@ namespace UnityEngine.XR.ARFoundation
     // plane subsystem when it starts and reads back from it; the current mode is what ARCore detects of it
     // (horizontal and vertical planes) while the subsystem runs. While the session tracks, each surface of the
     // simulated phone that the requested mode covers becomes an ARPlane (the plane prefab's instance where one is
-    // set, else a new GameObject "ARPlane <id>") under the origin's TrackablesParent at the surface's pose; a surface
+    // set, else a new GameObject "ARPlane <id>") under the origin's TrackablesParent at the surface's pose, and each
+    // update after sets its pose and boundary again (a surface moved by ARSimulation: tracking refining it); a surface
     // taken away from the simulation removes its plane. Planes stay when detection is switched off, as ARCore's do.
     [DisallowMultipleComponent]
     [RequireComponent(typeof(Unity.XR.CoreUtils.XROrigin))]
@@ -54,7 +55,12 @@ namespace UnityEngine.XR.ARFoundation
             {
                 if (m_TrackablesById.TryGetValue(surface.trackableId, out ARPlane existing) && existing != null)
                 {
+                    // ARTrackableManager.CreateOrUpdateTrackable: the session-relative data, then the pose, then the
+                    // plane's boundary (ARPlaneManager.OnAfterSetSessionRelativeData).
                     existing.m_SessionRelativeData = surface.ToBoundedPlane();
+                    existing.transform.localPosition = surface.pose.position;
+                    existing.transform.localRotation = surface.pose.rotation;
+                    existing.UpdateBoundary();
                     continue;
                 }
                 m_TrackablesById[surface.trackableId] = CreatePlane(surface);
@@ -69,7 +75,7 @@ namespace UnityEngine.XR.ARFoundation
             {
                 ARPlane plane = m_TrackablesById[id];
                 m_TrackablesById.Remove(id);
-                if (plane != null) Destroy(plane.gameObject);
+                if (plane != null && plane.destroyOnRemoval) Destroy(plane.gameObject);
             }
         }
 
@@ -85,6 +91,7 @@ namespace UnityEngine.XR.ARFoundation
             if (plane == null) plane = go.AddComponent<ARPlane>();
             plane.m_TrackableId = surface.trackableId;
             plane.m_SessionRelativeData = surface.ToBoundedPlane();
+            plane.UpdateBoundary();
             return plane;
         }
     }

@@ -131,6 +131,35 @@ namespace SailingPlus.ARWater.Tools.Tests.Preview
             Assert.That(r.LastFrame.Reflection, Is.EqualTo(ReflectionDecision.Render), "the panel pass ends with every effect back on");
         }
 
+        // The sample's AR plane (its plane prefab over the found floor) is drawn while placing, over a good part of the
+        // frame, and not from the frame the tap places the water on.
+        static List<string> PlaneProblems(SamplePlay.Result r)
+        {
+            var problems = new List<string>();
+            int tapEnd = TapEndFrame(r.Events);
+            int pixels = Width * Height;
+            if (!r.FrameNumbers.Where((f, i) => f < tapEnd && r.PlanePixels[i] > pixels / 5).Any())
+                problems.Add($"no frame before the tap (frame {tapEnd}) shows the floor's plane over a fifth of the frame");
+            foreach (var (f, i) in r.FrameNumbers.Select((f, i) => (f, i)).Where(x => x.f >= tapEnd && r.PlanePixels[x.i] > 0))
+                problems.Add($"frame {f}, after the tap, draws the plane ({r.PlanePixels[i]} pixels)");
+            return problems;
+        }
+
+        [Test]
+        public void ThePlanesShowWhilePlacingAndNotOnceTheWaterIsPlaced()
+        {
+            SamplePlay.Result r = SamplePlay.Run(PreviewTestRenderer.Shared, Short());
+            Assert.That(PlaneProblems(r), Is.Empty);
+        }
+
+        // Planted: without TapToPlace nothing is placed and nothing hides the planes.
+        [Test]
+        public void WithoutTapToPlaceThePlanesStayAndTheCheckSaysSo()
+        {
+            SamplePlay.Result r = SamplePlay.Run(PreviewTestRenderer.Shared, Short(PlayFault.TapToPlaceDisabled));
+            Assert.That(PlaneProblems(r), Has.Some.Contains("after the tap, draws the plane"));
+        }
+
         // The scripted tap on the placed water drops a ring: the energy of the sample's WaterRipples state, drawn into the
         // frames, jumps right after it (before it only the boats' wakes from the pinch, dying down). Planted: TapToPlace
         // disabled (no water, no ring) fails here.

@@ -79,6 +79,8 @@ namespace SailingPlus.ARWater.Tools.Preview
             // Per frame written (as FrameNumbers): the sum of the squared ripple heights in WaterRipples' state (its R, a
             // measure of the waves' energy), 0 without.
             public readonly List<double> RippleEnergy = new List<double>();
+            // Per frame written: how many pixels the AR planes covered (PlaneOverlay), 0 once they are hidden.
+            public readonly List<int> PlanePixels = new List<int>();
             public Vector2 TapScreen;
             public PackageFrame LastFrame;                                // what the components set for the last kept frame
             public float FinalWaterScale;                                 // the water's local scale (x) at the end: the pinch's
@@ -95,9 +97,10 @@ namespace SailingPlus.ARWater.Tools.Preview
 
             Screen.SetSize(o.Width, o.Height);
             ARSimulation.supported = true;
-            // The preview room's floor (PreviewScene: 8 x 8 m of planks centred 1 m ahead), in session space: the XR
-            // Origin sits at the world origin.
-            ARSimulation.AddHorizontalSurface("Floor", new Vector3(0f, 0f, 1f), new Vector2(8f, 8f));
+            // The preview room's floor in front of its walls, as a phone would find it (PreviewScene: planks from x = -4
+            // to 4 and z = -3 to 5, the left wall at x = -2.4, the back wall at z = 2.8), in session space: the XR Origin
+            // sits at the world origin.
+            ARSimulation.AddHorizontalSurface("Floor", new Vector3(0.8f, 0f, -0.1f), new Vector2(6.4f, 5.8f));
             // The light estimate the device measures (ARSimulation's indoor estimate) points the way the room's window
             // light shines; ARLightEstimation turns it into the scene's Directional Light, the water's main light.
             ARLightEstimationData estimate = ARSimulation.lightEstimate;
@@ -172,6 +175,8 @@ namespace SailingPlus.ARWater.Tools.Preview
                 Matrix4x4 carried = package.WaterToWorld * Matrix4x4.Scale(new Vector3(package.WaterSize.x / renderer.Scene.WaterSize.x, 1f,
                     package.WaterSize.y / renderer.Scene.WaterSize.y)) * Matrix4x4.Translate(-renderer.Scene.WaterCentre);
                 FrameResult r = renderer.Render(settings, camera, package, carried);
+                // The AR planes the sample shows while placing (its plane prefab, ARPlaneMeshVisualizer's meshes).
+                result.PlanePixels.Add(PlaneOverlay.Draw(r.Frame, scene.Camera));
                 result.RippleEnergy.Add(package.RippleTexture != null ? Energy(renderer.Blits.Read(package.RippleTexture)) : 0.0);
                 result.LastFrame = package;
                 result.Frames.Add(r.Frame);

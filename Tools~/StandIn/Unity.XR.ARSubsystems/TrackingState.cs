@@ -1,0 +1,9 @@
+namespace UnityEngine.XR.ARSubsystems
+{
+    public enum TrackingState
+    {
+        None,
+        Limited,
+        Tracking,
+    }
+}

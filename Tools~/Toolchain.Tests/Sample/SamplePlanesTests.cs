@@ -1,0 +1,146 @@
+using System.Collections.Generic;
+using System.Linq;
+using NUnit.Framework;
+using SailingPlus.ARWater.Samples.ARWaterDemo;
+using SailingPlus.ARWater.Tools.Emulation;
+using UnityEngine;
+using UnityEngine.Emulation;
+using UnityEngine.InputSystem.EnhancedTouch;
+using UnityEngine.Rendering;
+using UnityEngine.Rendering.Universal;
+using UnityEngine.XR.ARFoundation;
+
+namespace SailingPlus.ARWater.Tools.Tests.Sample
+{
+    // The sample's AR planes: its plane prefab shows each found surface while placing; TapToPlace hides them once the
+    // water is placed (detection keeps running) and shows them again to place it again (touch and hold).
+    [NonParallelizable]
+    public class SamplePlanesTests
+    {
+        const float Step = 1f / 30f;
+        readonly List<(LogType type, string message)> _logs = new List<(LogType, string)>();
+        GameObject _water;
+        TapToPlace _tap;
+        ARPlaneManager _planes;
+        Vector2 _centre;
+
+        [SetUp]
+        public void SetUp()
+        {
+            Engine.Reset();
+            PlayModeEntry.Enter();
+            _logs.Clear();
+            Logging.written += Record;
+            ARSimulation.supported = true;
+            ARSimulation.AddHorizontalSurface("Floor", new Vector3(0f, -1.4f, 0f), new Vector2(20f, 20f));
+            AssetLoader loader = EmulatedPackage.NewLoader();
+            GraphicsSettings.defaultRenderPipeline = loader.LoadAsset<UniversalRenderPipelineAsset>("Samples~/ARWaterDemo/Settings/ARWaterDemo_URP.asset");
+            AssetLoader.LoadedScene scene = loader.LoadScene("Samples~/ARWaterDemo/Scenes/ARWaterDemo.unity");
+            _water = scene.Find("AR Water");
+            _tap = Object.FindAnyObjectByType<TapToPlace>();
+            _planes = Object.FindAnyObjectByType<ARPlaneManager>();
+            // Below the effects panel (which covers the middle of the screen while expanded).
+            _centre = new Vector2(Screen.width * 0.5f, Screen.height * 0.3f);
+            Frames(30);
+        }
+
+        [TearDown]
+        public void TearDown()
+        {
+            Logging.written -= Record;
+            Engine.Reset();
+            Engine.isPlaying = false;
+        }
+
+        void Record(LogType type, string message, Object context) => _logs.Add((type, message));
+
+        static void Frames(int count)
+        {
+            for (int i = 0; i < count; i++) PlayerLoop.Frame(Step);
+        }
+
+        static void Tap(Vector2 at)
+        {
+            SimulatedTouchscreen.BeginTouch(0, at);
+            Frames(2);
+            SimulatedTouchscreen.EndTouch(0, at);
+            Frames(2);
+        }
+
+        ARPlane Floor()
+        {
+            Assert.That(_planes.trackables.count, Is.EqualTo(1), "the floor was found");
+            foreach (ARPlane plane in _planes.trackables) return plane;
+            return null;
+        }
+
+        static bool Shown(ARPlane plane) => plane.gameObject.activeInHierarchy && plane.GetComponent<MeshRenderer>().enabled;
+
+        [Test]
+        public void TheFoundFloorShowsAsTheSamplesPlanePrefabWithItsMaterial()
+        {
+            ARPlane floor = Floor();
+            Assert.That(floor.name, Does.StartWith("ARPlane "));
+            Assert.That(floor.GetComponent<ARPlaneMeshVisualizer>(), Is.Not.Null, "the sample's AR Plane prefab");
+            var renderer = floor.GetComponent<MeshRenderer>();
+            Assert.That(Shown(floor), Is.True);
+            Assert.That(renderer.sharedMaterial.name, Is.EqualTo("ARPlane"));
+            Assert.That(renderer.sharedMaterial.renderQueue, Is.EqualTo(3000), "transparent");
+            Assert.That(renderer.sharedMaterial.GetColor(Shader.PropertyToID("_BaseColor")).a, Is.InRange(0.1f, 0.6f), "see-through");
+            Assert.That(floor.GetComponent<MeshFilter>().sharedMesh.vertexCount, Is.EqualTo(4), "the floor's rectangle");
+        }
+
+        [Test]
+        public void PlacingHidesThePlanesAndAHoldShowsThemUntilTheNextTapPlacesTheWaterAgain()
+        {
+            ARPlane floor = Floor();
+            Tap(_centre);
+            Assert.That(_tap.isPlaced, Is.True);
+            Assert.That(floor.gameObject.activeSelf, Is.False, "hidden once placed");
+            Assert.That(_planes.enabled, Is.True, "detection keeps running");
+
+            // A tap beside the water still moves it: the raycast hits the hidden plane.
+            Vector3 placed = _water.transform.position;
+            Tap(new Vector2(Screen.width * 0.5f, Screen.height * 0.05f));
+            Assert.That(_water.transform.position, Is.Not.EqualTo(placed));
+            Assert.That(floor.gameObject.activeSelf, Is.False, "still hidden");
+
+            // Touch and hold: the planes show; the water stays where it is until the next tap.
+            placed = _water.transform.position;
+            SimulatedTouchscreen.BeginTouch(0, _centre);
+            Frames(10);
+            Assert.That(_tap.isPlacingAgain, Is.False, "not yet: a third of a second");
+            Frames(12);
+            Assert.That(_tap.isPlacingAgain, Is.True, "held for 0.7 s");
+            SimulatedTouchscreen.EndTouch(0);
+            Frames(2);
+            Assert.That(Shown(floor), Is.True, "shown again to place the water again");
+            Assert.That(_water.transform.position, Is.EqualTo(placed), "the hold moved nothing");
+            Tap(_centre);
+            Assert.That(_water.transform.position, Is.Not.EqualTo(placed), "the next tap places it");
+            Assert.That(_tap.isPlacingAgain, Is.False);
+            Assert.That(floor.gameObject.activeSelf, Is.False, "hidden again");
+            Assert.That(_logs.Where(l => l.type != LogType.Log), Is.Empty);
+        }
+
+        [Test]
+        public void ADragIsNoHoldAndDisablingTapToPlaceShowsThePlanes()
+        {
+            ARPlane floor = Floor();
+            Tap(_centre);
+            SimulatedTouchscreen.BeginTouch(0, _centre);
+            for (int i = 1; i <= 20; i++)
+            {
+                SimulatedTouchscreen.MoveTouch(0, _centre + new Vector2(3f * i, 0f));
+                Frames(1);
+            }
+            SimulatedTouchscreen.EndTouch(0);
+            Frames(2);
+            Assert.That(_tap.isPlacingAgain, Is.False, "a finger that moved 60 px is not held still");
+            Assert.That(floor.gameObject.activeSelf, Is.False);
+
+            _tap.enabled = false;
+            Assert.That(floor.gameObject.activeSelf, Is.True, "the planes are given back as the plane manager made them");
+        }
+    }
+}
