@@ -14,7 +14,9 @@ namespace SailingPlus.ARWater.Samples.ARWaterDemo
     // WaterRipples (WaterRipples.Drop), and a tap beside it moves it. The detected planes (the AR Plane
     // Manager's prefab) show while placing and hide once placed, as AR Foundation's samples hide them (each
     // trackable's GameObject inactive; detection keeps running, so raycasts still hit them); touching and holding
-    // shows them again until the next tap places the target.
+    // shows them again until the next tap places the target. With an AR Anchor Manager the target is parented to an
+    // ARAnchor attached to the tapped plane (the previous one removed), so it follows the plane as tracking refines
+    // it; the anchor is removed, and the target put back where it was in the hierarchy, when this is disabled.
     public sealed partial class TapToPlace : MonoBehaviour
     {
         const string HintNoRaycastManager = "Tap To Place needs an AR Raycast Manager (on the XR Origin).";
@@ -44,6 +46,8 @@ namespace SailingPlus.ARWater.Samples.ARWaterDemo
         bool _planesShown = true;
         int _heldTouchId = -1;
         float _heldSeconds;
+        ARAnchor _anchor;
+        Transform _targetParent;
         TapResult _lastTap;
         string _hint;
         GUIStyle _hintStyle;
@@ -52,6 +56,8 @@ namespace SailingPlus.ARWater.Samples.ARWaterDemo
         {
             // OnGUI below uses GUI only, never GUILayout: skip the layout pass.
             useGUILayout = false;
+            // Where the target goes back to when it leaves its anchor.
+            _targetParent = _target != null ? _target.parent : null;
         }
 
         void OnEnable()
@@ -66,6 +72,7 @@ namespace SailingPlus.ARWater.Samples.ARWaterDemo
             EnhancedTouchSupport.Disable();
             // The planes are the plane manager's: shown again as it made them.
             ShowPlanes(true);
+            ReleaseAnchor();
             _heldTouchId = -1;
         }
 
@@ -161,12 +168,35 @@ namespace SailingPlus.ARWater.Samples.ARWaterDemo
                 _lastTap = TapResult.NotHorizontal;
                 return;
             }
+            ReleaseAnchor();
             _target.SetPositionAndRotation(pose.position, pose.rotation);
+            AttachAnchor(_hits[0].trackable as ARPlane, pose);
             if (!_target.gameObject.activeSelf) _target.gameObject.SetActive(true);
             _placed = true;
             _placingAgain = false;
             _lastTap = TapResult.None;
             placed?.Invoke(pose);
+        }
+
+        // An anchor on the tapped plane at the target's pose, the target its child (kept where it is).
+        void AttachAnchor(ARPlane plane, Pose pose)
+        {
+            if (_anchorManager == null || !_anchorManager.isActiveAndEnabled || _anchorManager.subsystem == null || plane == null) return;
+            _anchor = _anchorManager.AttachAnchor(plane, pose);
+            if (_anchor != null) _target.SetParent(_anchor.transform, true);
+        }
+
+        // The target back under its own parent (world pose kept) before its anchor is removed, which destroys the
+        // anchor's GameObject and so its children.
+        void ReleaseAnchor()
+        {
+            if (_anchor is null) return;
+            if (_anchor != null)
+            {
+                if (_target != null && _target.parent == _anchor.transform) _target.SetParent(_targetParent, true);
+                if (_anchorManager != null && _anchorManager.enabled) _anchorManager.TryRemoveAnchor(_anchor);
+            }
+            _anchor = null;
         }
 
         string CurrentHint()

@@ -12,6 +12,9 @@ namespace SailingPlus.ARWater.Samples.ARWaterDemo
         [SerializeField, Tooltip("Optional: the AR Plane Manager, to tell the user when no surface has been found yet.")]
         ARPlaneManager _planeManager = default;
 
+        [SerializeField, Tooltip("Optional: the AR Anchor Manager; the target is then parented to an anchor on the tapped plane, so it stays put as tracking refines the plane.")]
+        ARAnchorManager _anchorManager = default;
+
         [SerializeField, Tooltip("The object a tap moves onto the tapped surface.")]
         Transform _target = default;
 
@@ -35,6 +38,7 @@ namespace SailingPlus.ARWater.Samples.ARWaterDemo
 
         public ARRaycastManager raycastManager { get => _raycastManager; set => _raycastManager = value; }
         public ARPlaneManager planeManager { get => _planeManager; set => _planeManager = value; }
+        public ARAnchorManager anchorManager { get => _anchorManager; set => _anchorManager = value; }
         public Transform target { get => _target; set => _target = value; }
         public bool hideUntilPlaced { get => _hideUntilPlaced; set => _hideUntilPlaced = value; }
         public float maxTiltDegrees { get => _maxTiltDegrees; set => _maxTiltDegrees = value; }
@@ -45,6 +49,9 @@ namespace SailingPlus.ARWater.Samples.ARWaterDemo
 
         // True once a tap has put the target on a surface.
         public bool isPlaced => _placed;
+
+        // The anchor the target is parented to (null without an anchor manager, or where the provider made none).
+        public ARAnchor anchor => _anchor;
 
         // True between PlaceAgain (a touch held still) and the tap that places the target again.
         public bool isPlacingAgain => _placingAgain;

@@ -127,6 +127,7 @@ namespace UnityEngine.XR.ARFoundation
             environmentDepthSupported = false;
             environmentDepthTexture = null;
             surfaces.Clear();
+            anchors.Clear();
             s_NextTrackableId = 0;
             backgroundShader = null;
 
@@ -185,6 +186,7 @@ namespace UnityEngine.XR.ARFoundation
             else if (typeof(TSubsystem) == typeof(XRCameraSubsystem)) { created = new XRCameraSubsystem(); descriptor = new XRCameraSubsystemDescriptor(); }
             else if (typeof(TSubsystem) == typeof(XRPlaneSubsystem)) { created = new XRPlaneSubsystem(); descriptor = new XRPlaneSubsystemDescriptor(); }
             else if (typeof(TSubsystem) == typeof(XRRaycastSubsystem)) { created = new XRRaycastSubsystem(); descriptor = new XRRaycastSubsystemDescriptor(); }
+            else if (typeof(TSubsystem) == typeof(XRAnchorSubsystem)) { created = new XRAnchorSubsystem(); descriptor = new XRAnchorSubsystemDescriptor(); }
             else if (typeof(TSubsystem) == typeof(XROcclusionSubsystem))
             {
                 var occlusionDescriptor = new XROcclusionSubsystemDescriptor
@@ -220,6 +222,7 @@ namespace UnityEngine.XR.ARFoundation
             XRCameraSubsystem c => c.m_Running,
             XRPlaneSubsystem p => p.m_Running,
             XRRaycastSubsystem r => r.m_Running,
+            XRAnchorSubsystem a => a.m_Running,
             XROcclusionSubsystem o => o.m_Running,
             _ => false,
         };
@@ -236,6 +239,7 @@ namespace UnityEngine.XR.ARFoundation
                 case XRCameraSubsystem c: c.m_Running = running; break;
                 case XRPlaneSubsystem p: p.m_Running = running; break;
                 case XRRaycastSubsystem r: r.m_Running = running; break;
+                case XRAnchorSubsystem a: a.m_Running = running; break;
                 case XROcclusionSubsystem o: o.m_Running = running; break;
             }
         }
@@ -396,6 +400,43 @@ namespace UnityEngine.XR.ARFoundation
         #endregion
 
         #region The provider: planes and raycasts
+
+        // An anchor the provider keeps: attached to a surface (ARCore's Trackable.createAnchor), it keeps its pose in the
+        // surface's space, so it moves when tracking refines the surface.
+        internal sealed class SimulatedAnchor
+        {
+            internal ulong trackableId;
+            internal SimulatedSurface surface;
+            internal Pose surfacePose;
+
+            internal Pose sessionPose => new Pose(surface.pose.position + surface.pose.rotation * surfacePose.position, surface.pose.rotation * surfacePose.rotation);
+
+            internal XRAnchor ToXRAnchor() => new XRAnchor(trackableId, sessionPose, TrackingState.Tracking);
+        }
+
+        internal static readonly List<SimulatedAnchor> anchors = new List<SimulatedAnchor>();
+
+        // XRAnchorSubsystem.TryAttachAnchor: false unless the subsystem runs, the session tracks and the surface is known.
+        internal static bool TryAttachAnchor(XRAnchorSubsystem subsystem, ulong surfaceId, Pose sessionPose, out XRAnchor anchor)
+        {
+            anchor = default;
+            SimulatedSurface surface = surfaces.Find(x => x.trackableId == surfaceId);
+            if (subsystem == null || !subsystem.m_Running || sessionState != ARSessionState.SessionTracking || surface == null) return false;
+            Quaternion inverse = Quaternion.Inverse(surface.pose.rotation);
+            var added = new SimulatedAnchor
+            {
+                trackableId = ++s_NextTrackableId,
+                surface = surface,
+                surfacePose = new Pose(inverse * (sessionPose.position - surface.pose.position), inverse * sessionPose.rotation),
+            };
+            anchors.Add(added);
+            anchor = added.ToXRAnchor();
+            return true;
+        }
+
+        // XRAnchorSubsystem.TryRemoveAnchor: false for an anchor the provider does not have.
+        internal static bool TryRemoveAnchor(XRAnchorSubsystem subsystem, ulong anchorId)
+            => subsystem != null && subsystem.m_Running && anchors.RemoveAll(a => a.trackableId == anchorId) > 0;
 
         // What the plane subsystem reports: every surface, once the session tracks, if its detection mode is requested.
         internal static IEnumerable<SimulatedSurface> DetectedSurfaces(XRPlaneSubsystem planes)

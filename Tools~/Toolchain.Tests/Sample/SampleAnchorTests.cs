@@ -1,0 +1,117 @@
+using System.Collections.Generic;
+using System.Linq;
+using NUnit.Framework;
+using SailingPlus.ARWater.Samples.ARWaterDemo;
+using SailingPlus.ARWater.Tools.Emulation;
+using UnityEngine;
+using UnityEngine.Emulation;
+using UnityEngine.InputSystem.EnhancedTouch;
+using UnityEngine.Rendering;
+using UnityEngine.Rendering.Universal;
+using UnityEngine.XR.ARFoundation;
+
+namespace SailingPlus.ARWater.Tools.Tests.Sample
+{
+    // The sample's placed water on an ARAnchor attached to the tapped plane (the XR Origin's ARAnchorManager).
+    [NonParallelizable]
+    public class SampleAnchorTests
+    {
+        const float Step = 1f / 30f;
+        readonly List<(LogType type, string message)> _logs = new List<(LogType, string)>();
+        GameObject _water;
+        TapToPlace _tap;
+        SimulatedSurface _floor;
+
+        [SetUp]
+        public void SetUp()
+        {
+            Engine.Reset();
+            PlayModeEntry.Enter();
+            _logs.Clear();
+            Logging.written += Record;
+            ARSimulation.supported = true;
+            _floor = ARSimulation.AddHorizontalSurface("Floor", new Vector3(0f, -1.4f, 0f), new Vector2(20f, 20f));
+            AssetLoader loader = EmulatedPackage.NewLoader();
+            GraphicsSettings.defaultRenderPipeline = loader.LoadAsset<UniversalRenderPipelineAsset>("Samples~/ARWaterDemo/Settings/ARWaterDemo_URP.asset");
+            AssetLoader.LoadedScene scene = loader.LoadScene("Samples~/ARWaterDemo/Scenes/ARWaterDemo.unity");
+            _water = scene.Find("AR Water");
+            _tap = Object.FindAnyObjectByType<TapToPlace>();
+            Frames(30);
+        }
+
+        [TearDown]
+        public void TearDown()
+        {
+            Logging.written -= Record;
+            Engine.Reset();
+            Engine.isPlaying = false;
+        }
+
+        void Record(LogType type, string message, Object context) => _logs.Add((type, message));
+
+        static void Frames(int count)
+        {
+            for (int i = 0; i < count; i++) PlayerLoop.Frame(Step);
+        }
+
+        static void Tap(Vector2 at)
+        {
+            SimulatedTouchscreen.BeginTouch(0, at);
+            Frames(2);
+            SimulatedTouchscreen.EndTouch(0, at);
+            Frames(2);
+        }
+
+        static Vector2 Below => new Vector2(Screen.width * 0.5f, Screen.height * 0.3f);
+
+        static int Anchors() => Object.FindObjectsByType<ARAnchor>(FindObjectsSortMode.None).Length;
+
+        [Test]
+        public void ThePlacedWaterFollowsItsAnchorWhenTrackingRefinesThePlane()
+        {
+            Tap(Below);
+            ARAnchor anchor = _tap.anchor;
+            Assert.That(anchor, Is.Not.Null, "an anchor on the floor");
+            Assert.That(_water.transform.parent, Is.EqualTo(anchor.transform));
+            Vector3 placed = _water.transform.position;
+            Assert.That(anchor.transform.position, Is.EqualTo(placed), "the anchor where the tap hit");
+
+            // ARCore refines the floor: 3 cm lower, 10 cm to the side, turned by 5 degrees.
+            Pose before = _floor.pose;
+            _floor.pose = new Pose(before.position + new Vector3(0.1f, -0.03f, 0f), Quaternion.Euler(0f, 5f, 0f) * before.rotation);
+            Frames(2);
+            Vector3 expected = _floor.pose.position + _floor.pose.rotation * (Quaternion.Inverse(before.rotation) * (placed - before.position));
+            Assert.That(Vector3.Distance(_water.transform.position, expected), Is.LessThan(1e-4f), "moved with the plane");
+            Assert.That(Vector3.Distance(_water.transform.position, placed), Is.GreaterThan(0.05f));
+            Assert.That(_logs.Where(l => l.type != LogType.Log), Is.Empty);
+        }
+
+        [Test]
+        public void PlacingAgainLeavesExactlyOneAnchor()
+        {
+            Tap(Below);
+            ARAnchor first = _tap.anchor;
+            Tap(new Vector2(Screen.width * 0.5f, Screen.height * 0.05f));
+            Frames(2);
+            Assert.That(Anchors(), Is.EqualTo(1));
+            Assert.That(ARSimulation.anchors.Count, Is.EqualTo(1), "the provider has one anchor too");
+            Assert.That(first == null, Is.True, "the first anchor's GameObject destroyed");
+            Assert.That(_water != null && _water.transform.parent == _tap.anchor.transform, Is.True, "the water survived, on the new anchor");
+        }
+
+        [Test]
+        public void DisablingTapToPlaceLeavesNoAnchorAndTheWaterWhereItWas()
+        {
+            Tap(Below);
+            Vector3 placed = _water.transform.position;
+            _tap.enabled = false;
+            Frames(2);
+            Assert.That(Anchors(), Is.Zero);
+            Assert.That(ARSimulation.anchors, Is.Empty);
+            Assert.That(_water != null && _water.activeSelf, Is.True, "the water is not destroyed with its anchor");
+            Assert.That(_water.transform.parent, Is.Null, "back at the scene's root");
+            Assert.That(_water.transform.position, Is.EqualTo(placed));
+            Assert.That(_logs.Where(l => l.type != LogType.Log), Is.Empty);
+        }
+    }
+}
