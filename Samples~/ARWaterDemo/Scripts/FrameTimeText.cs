@@ -1,13 +1,13 @@
 using System;
 
-namespace SailingPlus.ARWater
+namespace SailingPlus.ARWater.Samples.ARWaterDemo
 {
     // Writes a FrameTimeSummary as two lines of text into a caller-owned char buffer, without allocating:
     //   FPS avg 29.8  min 24.0  max 30.0  (1.0 s)
     //   ms  avg 33.6  min 16.2  max 41.7  (frame)
     // Values with one decimal, invariant culture; "--" for a value that does not exist yet (fps before one
     // full interval) or is out of range.
-    public static class FrameTimeText
+    internal static class FrameTimeText
     {
         // Upper bound of Write's output: 56 characters of fixed text plus seven numbers of at most
         // 9 characters each ("-999999.9"), with room to spare.

@@ -1,4 +1,4 @@
-namespace SailingPlus.ARWater
+namespace SailingPlus.ARWater.Samples.ARWaterDemo
 {
     // What FrameTimeStats reports for its window: the columns of the paper's Table 1 (min, max and average fps)
     // plus the frame times behind them. All values are 0 when the window holds no frame.

@@ -1,11 +1,11 @@
 using System;
 
-namespace SailingPlus.ARWater
+namespace SailingPlus.ARWater.Samples.ARWaterDemo
 {
     // Frame-time statistics over the last few seconds, fed with explicit frame durations (no engine calls),
     // in the terms of the paper's Table 1: min, max and average fps. Samples live in a ring buffer allocated
     // once, so Add and Summarize never allocate.
-    public sealed class FrameTimeStats
+    internal sealed class FrameTimeStats
     {
         public const float DefaultWindowSeconds = 5f;
         public const float DefaultIntervalSeconds = 1f;

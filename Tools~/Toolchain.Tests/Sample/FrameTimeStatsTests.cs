@@ -1,7 +1,9 @@
 using System;
 using NUnit.Framework;
+using SailingPlus.ARWater.Samples.ARWaterDemo;
+using SailingPlus.ARWater.Tests;
 
-namespace SailingPlus.ARWater.Tests
+namespace SailingPlus.ARWater.Tools.Tests.Sample
 {
     public class FrameTimeStatsTests
     {

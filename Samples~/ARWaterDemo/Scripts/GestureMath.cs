@@ -1,11 +1,11 @@
 using System;
 using UnityEngine;
 
-namespace SailingPlus.ARWater
+namespace SailingPlus.ARWater.Samples.ARWaterDemo
 {
     // Pure math behind the AR sample's touch gestures (pinch to resize, tap to place on a horizontal plane).
     // It lives in the package so that it is tested headless; the sample's components only read touches and call it.
-    public static class GestureMath
+    internal static class GestureMath
     {
         // Current finger distance over the distance when the pinch began. Returns 1 (no change) when the start
         // distance is under minimumDistance pixels (two touches that close give a jumpy ratio) or any input is

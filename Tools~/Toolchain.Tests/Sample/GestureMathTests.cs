@@ -1,7 +1,8 @@
 using NUnit.Framework;
+using SailingPlus.ARWater.Samples.ARWaterDemo;
 using UnityEngine;
 
-namespace SailingPlus.ARWater.Tests
+namespace SailingPlus.ARWater.Tools.Tests.Sample
 {
     public class GestureMathTests
     {
