@@ -148,12 +148,39 @@ namespace SailingPlus.ARWater.Tools.Tests.Unity
             Assert.That(body["m_ValidKeywords"].Items.Select(i => i.Text), Is.EqualTo(new[] { "_CAUSTICS", "_DISTORTION", "_REFLECTION_PLANAR", "_REFRACTION" }));
         }
 
+        // The sample's AR plane material: URP Lit, transparent as URP's material editor sets it (Surface Type Transparent,
+        // Blending Mode Alpha: SrcAlpha / OneMinusSrcAlpha, no depth write, queue Transparent, the depth-only and shadow
+        // passes off), see-through, receiving no shadows.
+        [Test]
+        public void TheSamplePlaneMaterialIsUrpLitTransparentAsUrpWritesIt()
+        {
+            const string path = "Samples~/ARWaterDemo/Materials/ARPlane.mat";
+            UnityYamlFile file = AssetGuids.Load(path);
+            YamlNode material = file[2100000].Body;
+            Assert.That(material["m_Shader"].Guid, Is.EqualTo(AssetGuids.Unity("Shader \"Universal Render Pipeline/Lit\"")));
+            UnityYamlObject version = file.Objects.Single(o => o.FileId != 2100000);
+            Assert.That(version["m_Script"].Guid, Is.EqualTo(AssetGuids.UrpAssetVersion));
+            Assert.That(version["version"].Int, Is.EqualTo(10));
+            Assert.That(material["m_CustomRenderQueue"].Int, Is.EqualTo(3000));
+            Assert.That(material["stringTagMap"]["RenderType"].Text, Is.EqualTo("Transparent"));
+            Assert.That(material["disabledShaderPasses"].Items.Select(i => i.Text), Is.EquivalentTo(new[] { "MOTIONVECTORS", "DepthOnly", "SHADOWCASTER" }));
+            Assert.That(material["m_ValidKeywords"].Items.Select(i => i.Text), Is.EqualTo(new[] { "_RECEIVE_SHADOWS_OFF", "_SURFACE_TYPE_TRANSPARENT" }));
+            Dictionary<string, YamlNode> f = Saved(material, "m_Floats");
+            Assert.That((f["_Surface"].Float, f["_Blend"].Float, f["_SrcBlend"].Float, f["_DstBlend"].Float, f["_ZWrite"].Float, f["_ReceiveShadows"].Float),
+                Is.EqualTo((1f, 0f, 5f, 10f, 0f, 0f)));
+            Dictionary<string, YamlNode> c = Saved(material, "m_Colors");
+            Assert.That(c["_BaseColor"].ToString(), Is.EqualTo(c["_Color"].ToString()));
+            Assert.That(c["_BaseColor"]["a"].Float, Is.InRange(0.1f, 0.6f), "see-through");
+        }
+
         [Test]
         public void TheSampleBoatMaterialsAreUrpLitAsUrpWritesThem()
         {
             string folder = "Samples~/ARWaterDemo/Materials";
-            string[] files = Directory.GetFiles(AssetGuids.Full(folder), "*.mat").Select(f => folder + "/" + Path.GetFileName(f)).OrderBy(f => f).ToArray();
+            string[] files = Directory.GetFiles(AssetGuids.Full(folder), "Boat_*.mat").Select(f => folder + "/" + Path.GetFileName(f)).OrderBy(f => f).ToArray();
             Assert.That(files, Has.Length.EqualTo(4));
+            Assert.That(Directory.GetFiles(AssetGuids.Full(folder), "*.mat").Select(Path.GetFileName).Except(files.Select(Path.GetFileName)),
+                Is.EqualTo(new[] { "ARPlane.mat" }), "the boats' materials and the AR plane's, nothing else");
             var colors = new HashSet<string>();
             foreach (string path in files)
             {
