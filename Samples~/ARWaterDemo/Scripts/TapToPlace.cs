@@ -183,11 +183,15 @@ namespace SailingPlus.ARWater.Samples.ARWaterDemo
         {
             if (_anchorManager == null || !_anchorManager.isActiveAndEnabled || _anchorManager.subsystem == null || plane == null) return;
             _anchor = _anchorManager.AttachAnchor(plane, pose);
-            if (_anchor != null) _target.SetParent(_anchor.transform, true);
+            if (_anchor == null) return;
+            // Should ARCore drop the anchor (a session reset), AR Foundation then leaves its GameObject, and so the
+            // target, in place; ReleaseAnchor destroys it.
+            _anchor.destroyOnRemoval = false;
+            _target.SetParent(_anchor.transform, true);
         }
 
-        // The target back under its own parent (world pose kept) before its anchor is removed, which destroys the
-        // anchor's GameObject and so its children.
+        // The target back under its own parent (world pose kept), then the anchor removed from the provider and its
+        // GameObject destroyed.
         void ReleaseAnchor()
         {
             if (_anchor is null) return;
@@ -195,6 +199,7 @@ namespace SailingPlus.ARWater.Samples.ARWaterDemo
             {
                 if (_target != null && _target.parent == _anchor.transform) _target.SetParent(_targetParent, true);
                 if (_anchorManager != null && _anchorManager.enabled) _anchorManager.TryRemoveAnchor(_anchor);
+                Destroy(_anchor.gameObject);
             }
             _anchor = null;
         }

@@ -99,6 +99,24 @@ namespace SailingPlus.ARWater.Tools.Tests.Sample
             Assert.That(_water != null && _water.transform.parent == _tap.anchor.transform, Is.True, "the water survived, on the new anchor");
         }
 
+        // ARCore dropping the anchor (a session reset): AR Foundation destroys an anchor's GameObject with its children
+        // unless destroyOnRemoval is off, which the sample sets; the water stays, and the next tap anchors it again.
+        [Test]
+        public void AnAnchorTheProviderDropsLeavesTheWater()
+        {
+            Tap(Below);
+            Vector3 placed = _water.transform.position;
+            ARSimulation.anchors.Clear();
+            Frames(2);
+            Assert.That(_water != null && _water.activeInHierarchy, Is.True, "the water was not destroyed with its anchor");
+            Assert.That(_water.transform.position, Is.EqualTo(placed));
+            Tap(new Vector2(Screen.width * 0.5f, Screen.height * 0.05f));
+            Frames(2);
+            Assert.That(Anchors(), Is.EqualTo(1), "the old anchor's GameObject destroyed, the new one there");
+            Assert.That(_water.transform.parent, Is.EqualTo(_tap.anchor.transform));
+            Assert.That(_logs.Where(l => l.type != LogType.Log), Is.Empty);
+        }
+
         [Test]
         public void DisablingTapToPlaceLeavesNoAnchorAndTheWaterWhereItWas()
         {
