@@ -136,8 +136,9 @@ namespace SailingPlus.ARWater.Samples.ARWaterDemo
             _lastTap = TapResult.None;
         }
 
-        // Each plane's GameObject active or not, only where that changes; while hidden, planes found since come in
-        // active and are hidden too (the trackables enumerate without allocating).
+        // Each plane's GameObject active or not, as ARTrackableManager.SetTrackablesActive does but skipping planes
+        // already destroyed (a scene unloading) and those already so; while hidden, planes found since come in active
+        // and are hidden too (the trackables enumerate without allocating).
         void ShowPlanes(bool show)
         {
             if (_planeManager == null || (show && _planesShown)) return;

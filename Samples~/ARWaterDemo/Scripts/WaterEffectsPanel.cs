@@ -21,8 +21,8 @@ namespace SailingPlus.ARWater.Samples.ARWaterDemo
         static readonly GUIContent s_Collapse = new GUIContent("Water effects: hide");
         static readonly GUIContent s_Expand = new GUIContent("Water effects: show");
 
-        // Touches that began on the panel, kept until they are gone, so TapToPlace ignores them even where the
-        // panel changed under the finger (the header collapses it). Fixed size: no allocation per touch.
+        // Touches that began on the panel, kept until they are gone, so TapToPlace ignores them even where they end
+        // off it (a tap may drift a few pixels; collapsing shrinks the panel). Fixed size: no allocation per touch.
         readonly int[] _ownTouches = new int[8];
         int _ownTouchCount;
 

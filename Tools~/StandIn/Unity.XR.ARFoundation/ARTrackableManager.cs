@@ -44,15 +44,6 @@ namespace UnityEngine.XR.ARFoundation
             UpdateTrackables();
         }
 
-        // Each trackable's GameObject active or not (AR Foundation 6.0.8's, as written).
-        public void SetTrackablesActive(bool active)
-        {
-            foreach (var trackable in trackables)
-            {
-                trackable.gameObject.SetActive(active);
-            }
-        }
-
         internal virtual void UpdateTrackables() { }
 
         internal TTrackable GetTrackable(ulong trackableId)
