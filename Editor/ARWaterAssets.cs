@@ -5,7 +5,7 @@ namespace SailingPlus.ARWater.Editor
 {
     // The package's shaders, by their paths (Tools~/DESIGN.md, "Shaders"), and the materials and preview meshes
     // the menu creates once per project. Editor only: the components reach materials by serialized reference.
-    public static class ARWaterAssets
+    internal static class ARWaterAssets
     {
         public const string PackageRoot = "Packages/com.sailingplus.arwater";
         public const string WaterShaderPath = PackageRoot + "/Shaders/Water.shader";

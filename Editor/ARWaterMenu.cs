@@ -4,7 +4,7 @@ using UnityEngine;
 
 namespace SailingPlus.ARWater.Editor
 {
-    public static class ARWaterMenu
+    internal static class ARWaterMenu
     {
         public const string MenuPath = "GameObject/Sailing+/AR Water";
 

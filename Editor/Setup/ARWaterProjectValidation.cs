@@ -14,7 +14,7 @@ namespace SailingPlus.ARWater.Editor
     // The setup checker's warnings and errors in XR Core Utils' Project Validation (Project Settings > XR Plug-in
     // Management > Project Validation, Android), one rule per check, for every water in the open scenes under every
     // Quality level's URP asset, with the inspector's fix buttons. A failing error rule also stops an Android build.
-    public static class ARWaterProjectValidation
+    internal static class ARWaterProjectValidation
     {
         public const string Category = "Sailing+ AR Water";
 

@@ -1,7 +1,7 @@
 namespace SailingPlus.ARWater.Editor
 {
     // Where to put the background plane's layer in the Tag Manager's 32 layer names.
-    public static class LayerSlots
+    internal static class LayerSlots
     {
         public const string BackgroundLayerName = LayerRules.BackgroundLayerName;
 

@@ -6,7 +6,7 @@ namespace SailingPlus.ARWater.Editor
 {
     // Draws the setup checker's issues as help boxes with their one-click fix (Crest's IValidated style).
     // It only gathers inputs and shows results; the decisions are SetupRules'.
-    public static class SetupCheckerGUI
+    internal static class SetupCheckerGUI
     {
         static readonly List<SetupIssue> s_Issues = new List<SetupIssue>();
 

@@ -9,7 +9,7 @@ using UnityEngine.XR.ARFoundation;
 namespace SailingPlus.ARWater.Editor
 {
     // What the setup checker looks at for one water: the objects (for the fixes) and SetupInputs (for the rules).
-    public sealed class SetupContext
+    internal sealed class SetupContext
     {
         public WaterSurface water;
         public PlanarReflection reflection;

@@ -9,7 +9,7 @@ using UnityEngine.XR.ARFoundation;
 namespace SailingPlus.ARWater.Editor
 {
     // The setup checker's one-click fixes. Each is undoable or an asset edit the user can revert.
-    public static class SetupFixes
+    internal static class SetupFixes
     {
         const string k_ReflectionRendererName = "AR Water Reflection Renderer";
 

@@ -4,7 +4,7 @@ using UnityEngine.XR.ARFoundation;
 
 namespace SailingPlus.ARWater.Editor
 {
-    public enum SetupSeverity
+    internal enum SetupSeverity
     {
         Info = 0,
         Warning = 1,
@@ -12,7 +12,7 @@ namespace SailingPlus.ARWater.Editor
     }
 
     // One-click fixes the inspector offers (SetupFixes applies them).
-    public enum SetupFix
+    internal enum SetupFix
     {
         None = 0,
         OpenGraphicsSettings,
@@ -25,7 +25,7 @@ namespace SailingPlus.ARWater.Editor
         RequestLightEstimation,
     }
 
-    public enum SetupCheck
+    internal enum SetupCheck
     {
         PipelineNotUniversal,
         NoMainCamera,
@@ -53,7 +53,7 @@ namespace SailingPlus.ARWater.Editor
         DepthTier,
     }
 
-    public readonly struct SetupIssue
+    internal readonly struct SetupIssue
     {
         public readonly SetupCheck check;
         public readonly SetupSeverity severity;
@@ -70,7 +70,7 @@ namespace SailingPlus.ARWater.Editor
     }
 
     // What the setup checker looks at; the inspector gathers it from the scene and project (SetupGather).
-    public struct SetupInputs
+    internal struct SetupInputs
     {
         public bool universalPipeline;
         public int rendererCount;
@@ -124,7 +124,7 @@ namespace SailingPlus.ARWater.Editor
     }
 
     // The setup checker's rules: a pure function of SetupInputs, tested headless.
-    public static class SetupRules
+    internal static class SetupRules
     {
         // The index a renderer added to every URP asset in use gets in all of them: past the longest list (the
         // shorter ones are filled up to it first).

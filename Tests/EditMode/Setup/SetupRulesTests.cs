@@ -56,7 +56,8 @@ namespace SailingPlus.ARWater.Tests
         [TestCase(SetupFix.CreateBackgroundLayer, ExpectedResult = true)]
         [TestCase(SetupFix.EnableOpaqueTexture, ExpectedResult = false)]
         [TestCase(SetupFix.AddCameraFeed, ExpectedResult = false)]
-        public bool FixesThatCreateAssetsEndTheInspectorPass(SetupFix fix) => SetupFixes.CreatesAssets(fix);
+        // object: SetupFix is internal and NUnit's test methods are public.
+        public bool FixesThatCreateAssetsEndTheInspectorPass(object fix) => SetupFixes.CreatesAssets((SetupFix)fix);
 
         [TestCase(new[] { 2, 1 }, ExpectedResult = 2)]
         [TestCase(new[] { 1, 3, 2 }, ExpectedResult = 3)]
