@@ -8,39 +8,33 @@ using UnityEngine.XR.ARSubsystems;
 
 namespace SailingPlus.ARWater.AR
 {
-    // Copies the AR camera image, every frame something reads it, into a regular texture published as
-    // _ARWaterCameraFeedTex: the background plane draws it (so the reflection shows the room), the analytic tier
-    // reflects it and the water refracts it when URP's opaque texture is off. Frames where none of them read it
-    // (CameraFeedDemand: no reflection rendered with a background plane, no analytic tier, refraction from the opaque
-    // texture) make no copy, and the copy is no larger than its readers need.
-    //
-    // The recipe is AR Foundation 6.0's own ("Image capture" manual page, "Access images via GPU":
-    // Documentation~/features/camera/image-capture.md and Tests/Runtime/CodeSamples/CpuImageSamples.cs,
-    // region GPU_Blit): blit the ARCameraBackground material's _MainTex with that material into a render
-    // texture. The material's shader applies the display matrix (_UnityDisplayTransform, set by
-    // ARCameraBackground each frame), so the copy is screen-aligned in every orientation, and converts to
-    // the project's colour space. The camera texture is an external texture that does not outlive the frame,
-    // so it is read from the material each frame and never kept, under the property the provider's frames name
-    // (ARCore: _MainTex; XR Simulation: _TextureSingle). The copy's command buffer first raises the camera
-    // subsystem's before-background-render event, as ARCameraBackground does before its own draw (AR Foundation
-    // 6.0.8 AddBeforeBackgroundRenderHandler): ARCore waits there on its GL fence for the frame's image.
+    /// <summary>
+    /// Copies the AR camera image, on frames something reads it, into a screen-aligned texture for the background
+    /// plane, the analytic reflection and the refraction without URP's opaque texture.
+    /// </summary>
+    // The recipe is AR Foundation 6.0.8's own: image-capture.md "Access images via GPU" (CpuImageSamples.cs, GPU_Blit),
+    // after the camera subsystem's before-background-render event (AddBeforeBackgroundRenderHandler). Details: components.md.
     [DisallowMultipleComponent]
     [RequireComponent(typeof(Camera), typeof(ARCameraBackground))]
     [AddComponentMenu("Sailing+/AR Water/AR Camera Feed")]
     public sealed partial class ARCameraFeed : MonoBehaviour
     {
-        // The copy (null until the first frame was copied, and while disabled).
+        /// <summary>The copy (null until the first frame was copied, and while disabled).</summary>
         public RenderTexture texture => _texture;
 
+        /// <summary>What keeps the camera image from being copied (<see cref="CameraFeedProblems.None"/> when nothing does).</summary>
         public CameraFeedProblems problems => _problems;
 
-        // Whether this frame's image was copied.
+
+        /// <summary>Whether this frame's image was copied.</summary>
         public bool isCopying => _copying;
 
-        // What read the copy in the last frame that had a reader (CameraFeedDemand); None: the copy is skipped.
+        /// <summary>
+        /// What read the copy in the last frame that had a reader (CameraFeedDemand); None: the copy is skipped.
+        /// </summary>
         public CameraFeedReaders readers => _readers;
 
-        // This frame's copy was skipped because nothing reads it (the last copy stays bound).
+        /// <summary>This frame's copy was skipped because nothing reads it (the last copy stays bound).</summary>
         public bool isUnread => _unread;
 
         Camera _camera;

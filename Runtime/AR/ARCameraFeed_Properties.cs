@@ -7,6 +7,10 @@ namespace SailingPlus.ARWater.AR
         [SerializeField, Range(0.1f, 1f), Tooltip("Size of the copy per axis, relative to the camera. It is only refracted and reflected (blurred by the water), so half size is plenty.")]
         float _scale = 0.5f;
 
+        /// <summary>
+        /// Size of the copy per axis, relative to the camera. It is only refracted and reflected (blurred by the
+        /// water), so half size is plenty.
+        /// </summary>
         public float scale
         {
             get => _scale;

@@ -5,31 +5,32 @@ using UnityEngine.XR.ARFoundation;
 
 namespace SailingPlus.ARWater.AR
 {
-    // Drives the scene's directional light (URP's main light: the boats' light, the water's glint, the caustics'
-    // tint) and its ambient probe from AR Foundation's light estimate, where the device has one, and leaves the scene
-    // as authored where it has none. On the AR camera, next to its ARCameraManager, which must request the light
-    // estimation (for ARCore: Main Light Direction + Main Light Intensity + Ambient Spherical Harmonics, its
-    // Environmental HDR mode; or Ambient Intensity + Ambient Color).
-    //
-    // ARCameraManager.frameReceived hands over each frame's estimate (merged into the target: a value missing from a
-    // frame keeps its last one); Update smooths towards it with Time.deltaTime (LightEstimateMapping.Step) and writes
-    // only the fields the device estimates. Disabling puts back the light's and the ambient probe's values from before.
-    // No managed allocation per frame: the event argument is a struct, its optional values are read as nullables
-    // without boxing, and the delegate is made once.
+    /// <summary>
+    /// Makes the scene's directional light and ambient probe follow AR Foundation's light estimate where the device has
+    /// one, and leaves them as authored where it has none.
+    /// </summary>
     [DisallowMultipleComponent]
     [AddComponentMenu("Sailing+/AR Water/AR Light Estimation")]
     public sealed partial class ARLightEstimation : MonoBehaviour
     {
+        /// <summary>What keeps the estimate from reaching the light (<see cref="LightEstimationProblems.None"/> when nothing does).</summary>
         public LightEstimationProblems problems => _problems;
 
-        // The ARCameraManager and light in use (the assigned ones, else this GameObject's manager and the sun).
+        /// <summary>The ARCameraManager in use (the assigned one, else this GameObject's).</summary>
         public ARCameraManager boundCameraManager => _manager;
+
+        /// <summary>The light in use (the assigned one, else the sun).</summary>
         public Light boundLight => _light;
 
-        // The smoothed estimate being applied, and the fields the last frame provided.
+        /// <summary>The smoothed estimate being applied.</summary>
         public LightEstimate estimate => _current;
+
+        /// <summary>The fields the last frame provided.</summary>
         public LightEstimateFields lastFrameFields => _lastFrameFields;
+
+        /// <summary>The camera frames received since the component was enabled.</summary>
         public int framesReceived => _frames;
+
 
         ARCameraManager _manager;
         Light _light;

@@ -32,6 +32,10 @@ namespace SailingPlus.ARWater.AR
         [SerializeField, Min(0f), Tooltip("Seconds the light takes to cover about two thirds of the way to a new estimate (exponential smoothing; 0 = none). Estimates are noisy from frame to frame.")]
         float _smoothingTime = 0.3f;
 
+        /// <summary>
+        /// The ARCameraManager whose frames carry the light estimate. Empty: the one on this GameObject (the AR
+        /// camera).
+        /// </summary>
         public ARCameraManager cameraManager
         {
             get => _cameraManager;
@@ -44,6 +48,10 @@ namespace SailingPlus.ARWater.AR
             }
         }
 
+        /// <summary>
+        /// The light the estimate drives: the scene's Directional Light, URP's main light (the water's glint and the
+        /// caustics follow it). Empty: the sun of the Lighting settings.
+        /// </summary>
         public Light targetLight
         {
             get => _targetLight;
@@ -56,17 +64,37 @@ namespace SailingPlus.ARWater.AR
             }
         }
 
+        /// <summary>Turn the light to the estimated main light direction (Main Light Direction).</summary>
         public bool applyDirection { get => _applyDirection; set => _applyDirection = value; }
+        /// <summary>
+        /// Set the light's intensity from the estimated main light intensity, else from the camera image's average
+        /// brightness.
+        /// </summary>
         public bool applyIntensity { get => _applyIntensity; set => _applyIntensity = value; }
+        /// <summary>
+        /// Set the light's colour from the estimated main light colour, else from the colour correction (and its colour
+        /// temperature where the device estimates one).
+        /// </summary>
         public bool applyColor { get => _applyColor; set => _applyColor = value; }
+        /// <summary>
+        /// Set the scene's ambient light (RenderSettings.ambientProbe) from the estimated spherical harmonics.
+        /// </summary>
         public bool applyAmbientProbe { get => _applyAmbientProbe; set => _applyAmbientProbe = value; }
 
+        /// <summary>
+        /// Multiplies the estimated intensity: 1 gives the main light's brightness (0 to 1) as the light's intensity,
+        /// and a camera image exposed to middle grey intensity 1.
+        /// </summary>
         public float intensityMultiplier
         {
             get => _intensityMultiplier;
             set => _intensityMultiplier = Mathf.Max(0f, value);
         }
 
+        /// <summary>
+        /// Seconds the light takes to cover about two thirds of the way to a new estimate (exponential smoothing; 0 =
+        /// none). Estimates are noisy from frame to frame.
+        /// </summary>
         public float smoothingTime
         {
             get => _smoothingTime;

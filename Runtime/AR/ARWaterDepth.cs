@@ -5,32 +5,26 @@ using UnityEngine.XR.ARSubsystems;
 
 namespace SailingPlus.ARWater.AR
 {
-    // The optional depth tier's switch, on the AR camera next to its AROcclusionManager. Every frame it reads whether
-    // the real world's depth reaches this camera's depth buffer (AR Foundation's occlusion: the camera background
-    // writes it) and URP's depth texture, and publishes the level (EnvironmentDepth) that the water and the caustics
-    // read before the camera renders (WaterDepthRules has the decision and the sources). On a phone without depth it
-    // publishes None and says so once, as information (WaterDepthReporting): the water then renders as the paper's.
-    // At the DepthTexture level it also publishes the real world's depth image (EnvironmentDepthImage: the occlusion
-    // manager's environmentDepthTexture and the camera background's display transform), with which the water tells
-    // the virtual objects in URP's depth texture from the real world and never draws over them; before the first
-    // depth image, and below that level, it withdraws it and the water renders as before.
-    //
-    // No managed allocation per frame: it reads properties and compares references; the renderer's settings are
-    // looked up again only when the camera's renderer or the pipeline asset changes.
+    /// <summary>
+    /// The optional depth tier: where the phone has depth, the water uses it for refraction, colour, soft edges and
+    /// occlusion; where it has none, the water renders as without it.
+    /// </summary>
     [DisallowMultipleComponent]
     [RequireComponent(typeof(Camera))]
     [AddComponentMenu("Sailing+/AR Water/AR Water Depth")]
     public sealed partial class ARWaterDepth : MonoBehaviour
     {
+        /// <summary>Why the camera renders with less of the real world's depth than the depth tier needs.</summary>
         public WaterDepthProblems problems => _problems;
 
-        // What this camera renders with this frame.
+
+        /// <summary>What this camera renders with this frame.</summary>
         public EnvironmentDepthLevel level => _level;
 
-        // Whether this frame's depth image is published (EnvironmentDepthImage).
+        /// <summary>Whether this frame's depth image is published (EnvironmentDepthImage).</summary>
         public bool publishesDepthImage => _publishesImage;
 
-        // The AROcclusionManager in use (the assigned one, else this GameObject's).
+        /// <summary>The AROcclusionManager in use (the assigned one, else this GameObject's).</summary>
         public AROcclusionManager boundOcclusionManager => _manager;
 
         Camera _camera;

@@ -4,26 +4,25 @@ using UnityEngine;
 
 namespace SailingPlus.ARWater.AR
 {
-    // The paper's background plane (section 3.2.1, "AR Specific Extensions", Figures 11 and 12): a quad showing
-    // the camera image that orbits the water at a fixed radius and height, turned only by the camera's yaw, so
-    // the planar reflection mirrors the room. The main camera never draws it: it is on a layer of its own,
-    // which this component takes out of the main camera's mask; PlanarReflection always adds it to its own.
-    //
-    // It is placed from PlanarReflection.beforeReflectionRender, i.e. inside beginCameraRendering of the
-    // camera being reflected, right before the reflection renders: that is after Application.onBeforeRender,
-    // where AR Foundation's pose driver writes this frame's camera pose, and per camera, so the Scene view
-    // and the Game view each get a plane facing them.
+    /// <summary>
+    /// The paper's background plane: a quad showing the camera image that orbits the water, turned by the camera's yaw,
+    /// so the planar reflection mirrors the room; the main camera never draws it.
+    /// </summary>
+    // Placed in PlanarReflection.beforeReflectionRender: after AR Foundation's pose driver (onBeforeRender), per camera.
     [DisallowMultipleComponent]
     [RequireComponent(typeof(MeshFilter), typeof(MeshRenderer))]
     [AddComponentMenu("Sailing+/AR Water/Background Plane")]
     public sealed partial class BackgroundPlane : MonoBehaviour
     {
+        /// <summary>What is wrong with the plane's setup (<see cref="BackgroundPlaneProblems.None"/> when nothing is).</summary>
         public BackgroundPlaneProblems problems => _problems;
 
-        // The reflection and main camera actually in use (the fields, or what was found for empty ones).
+        /// <summary>The reflection in use (the field, or the one found for an empty field).</summary>
         public PlanarReflection boundReflection => _boundReflection;
 
+        /// <summary>The main camera in use (the field, or the XR Origin's or MainCamera-tagged camera for an empty field).</summary>
         public Camera boundMainCamera => _camera;
+
 
         MeshFilter _filter;
         MeshRenderer _renderer;
@@ -161,8 +160,10 @@ namespace SailingPlus.ARWater.AR
             _removedLayer = LayerRules.NoLayer;
         }
 
-        // The other renderers (active or not) on the plane's layer, named (BackgroundPlaneRules.Names); empty on Default
-        // or when none. It searches the scene: the component calls it at enable and when the layer changes.
+        /// <summary>
+        /// The other renderers (active or not) on the plane's layer, named (BackgroundPlaneRules.Names); empty on
+        /// Default or when none. It searches the scene: the component calls it at enable and when the layer changes.
+        /// </summary>
         public static string RenderersSharingLayer(GameObject plane)
         {
             int layer = plane.layer;

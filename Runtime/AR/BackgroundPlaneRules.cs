@@ -3,25 +3,36 @@ using System.Text;
 
 namespace SailingPlus.ARWater.AR
 {
+    /// <summary>What is wrong with a background plane's setup (<see cref="BackgroundPlane.problems"/>).</summary>
     [Flags]
     public enum BackgroundPlaneProblems
     {
+        /// <summary>Nothing is wrong.</summary>
         None = 0,
-        // On Default (0), hiding it from the main camera would hide every default-layer object.
+        /// <summary>On Default (0), hiding it from the main camera would hide every default-layer object.</summary>
         DefaultLayer = 1 << 0,
-        // On the water's layer, which the reflection never draws.
+        /// <summary>On the water's layer, which the reflection never draws.</summary>
         WaterLayer = 1 << 1,
-        // The main camera draws the plane's layer: the camera image would show twice (a user setting fights the component).
+        /// <summary>
+        /// The main camera draws the plane's layer: the camera image would show twice (a user setting fights the
+        /// component).
+        /// </summary>
         MainCameraDrawsLayer = 1 << 2,
+        /// <summary>No PlanarReflection to follow: the plane is not placed.</summary>
         NoReflection = 1 << 3,
+        /// <summary>No main camera found, so its culling mask cannot leave the plane out.</summary>
         NoMainCamera = 1 << 4,
+        /// <summary>The plane's MeshRenderer has no material.</summary>
         NoMaterial = 1 << 5,
-        // The water's reflection is not planar: the plane is placed but nothing renders it.
+
+        /// <summary>The water's reflection is not planar: the plane is placed but nothing renders it.</summary>
         NotPlanar = 1 << 6,
-        // Other renderers are on the plane's layer: the main camera stops drawing them, the reflection draws them.
+        /// <summary>
+        /// Other renderers are on the plane's layer: the main camera stops drawing them, the reflection draws them.
+        /// </summary>
         SharedLayer = 1 << 7,
 
-        // Problems that stop the component from touching the main camera's mask.
+        /// <summary>Problems that stop the component from touching the main camera's mask.</summary>
         UnsafeLayer = DefaultLayer | WaterLayer,
     }
 

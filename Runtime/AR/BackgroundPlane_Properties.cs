@@ -18,18 +18,27 @@ namespace SailingPlus.ARWater.AR
         [SerializeField, Tooltip("Take this plane's layer out of the main camera's culling mask while enabled (and put it back after).")]
         bool _manageMainCameraMask = true;
 
+        /// <summary>The reflection that draws this plane. Empty: the PlanarReflection on a parent.</summary>
         public PlanarReflection reflection
         {
             get => _reflection;
             set { _reflection = value; _dirty = true; }
         }
 
+        /// <summary>
+        /// The AR camera, whose culling mask leaves this plane's layer out. Empty: the XR Origin's camera, else the
+        /// camera tagged MainCamera.
+        /// </summary>
         public Camera mainCamera
         {
             get => _mainCamera;
             set { _mainCamera = value; _dirty = true; }
         }
 
+        /// <summary>
+        /// Smallest width and height of the plane, world units. It grows to cover what the reflection camera sees of
+        /// it, pitch included.
+        /// </summary>
         public float minimumSize
         {
             get => _minimumSize;
@@ -40,6 +49,9 @@ namespace SailingPlus.ARWater.AR
             }
         }
 
+        /// <summary>
+        /// Take this plane's layer out of the main camera's culling mask while enabled (and put it back after).
+        /// </summary>
         public bool manageMainCameraMask
         {
             get => _manageMainCameraMask;

@@ -6,25 +6,35 @@ using UnityEngine.XR.ARFoundation;
 
 namespace SailingPlus.ARWater.AR
 {
+    /// <summary>What keeps the AR camera image from being copied (<see cref="ARCameraFeed.problems"/>).</summary>
     [Flags]
     public enum CameraFeedProblems
     {
+        /// <summary>Nothing does.</summary>
         None = 0,
-        // ARSession.state is None: no ARSession in the scene, or it is disabled.
+        /// <summary>ARSession.state is None: no ARSession in the scene, or it is disabled.</summary>
         NoSession = 1 << 0,
-        // ARSession.state is Unsupported: this device has no AR.
+        /// <summary>ARSession.state is Unsupported: this device has no AR.</summary>
         Unsupported = 1 << 1,
-        // The ARCameraBackground on this camera is disabled.
+        /// <summary>The ARCameraBackground on this camera is disabled.</summary>
         CameraBackgroundDisabled = 1 << 2,
-        // ARCameraBackground has no material (no camera subsystem, or a custom material left empty).
+        /// <summary>
+        /// ARCameraBackground has no material (no camera subsystem, or a custom material left empty).
+        /// </summary>
         NoBackgroundMaterial = 1 << 3,
-        // Image stabilization (EIS): ARCore's background shader reads 3-component UVs of its stabilized mesh and divides
-        // by z; a blit quad has none, so the copy would be garbage. The copy is refused.
+        /// <summary>
+        /// Image stabilization (EIS): ARCore's background shader reads 3-component UVs of its stabilized mesh and
+        /// divides by z; a blit quad has none, so the copy would be garbage. The copy is refused.
+        /// </summary>
         ImageStabilization = 1 << 4,
-        // Tracking, but the background material holds no camera texture under any property the frames name.
+        /// <summary>
+        /// Tracking, but the background material holds no camera texture under any property the frames name.
+        /// </summary>
         NoCameraImage = 1 << 5,
 
-        Blocking = NoSession | Unsupported | CameraBackgroundDisabled | NoBackgroundMaterial | ImageStabilization | NoCameraImage,
+        /// <summary>The problems with which nothing is copied.</summary>
+        Blocking = NoSession
+ | Unsupported | CameraBackgroundDisabled | NoBackgroundMaterial | ImageStabilization | NoCameraImage,
     }
 
     internal static class CameraFeedRules

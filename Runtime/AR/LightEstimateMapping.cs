@@ -5,30 +5,47 @@ using UnityEngine.XR.ARFoundation;
 
 namespace SailingPlus.ARWater.AR
 {
-    // Which parts of a light an estimate drives.
+    /// <summary>Which parts of a light an estimate drives.</summary>
     [Flags]
     public enum LightEstimateFields
     {
+        /// <summary>None.</summary>
         None = 0,
+        /// <summary>The light's intensity.</summary>
         Intensity = 1 << 0,
+        /// <summary>The light's colour.</summary>
         Color = 1 << 1,
+        /// <summary>The light's colour temperature.</summary>
         ColorTemperature = 1 << 2,
+        /// <summary>The light's direction (its rotation).</summary>
         Direction = 1 << 3,
+        /// <summary>The ambient light probe (RenderSettings.ambientProbe).</summary>
         AmbientProbe = 1 << 4,
     }
 
-    // The light as the estimate wants it, field by field (only the fields in `fields` hold a value).
+    /// <summary>
+    /// The light as the estimate wants it, field by field (only the fields in <c>fields</c> hold a value).
+    /// </summary>
     public struct LightEstimate
     {
+        /// <summary>The fields that hold a value.</summary>
         public LightEstimateFields fields;
+        /// <summary>The light's intensity, as Light.intensity takes it.</summary>
         public float intensity;
-        // Gamma-space colour, as Light.color takes it (Unity linearises it in a Linear project).
+        /// <summary>Gamma-space colour, as Light.color takes it (Unity linearises it in a Linear project).</summary>
         public Color color;
+        /// <summary>The colour temperature, kelvin, as Light.colorTemperature takes it.</summary>
         public float colorTemperature;
+        /// <summary>The light's rotation, from the estimated main light direction.</summary>
         public Quaternion rotation;
+        /// <summary>The ambient spherical harmonics, as RenderSettings.ambientProbe takes them.</summary>
         public SphericalHarmonicsL2 ambientProbe;
 
+        /// <summary>Whether the estimate holds a field.</summary>
+        /// <param name="field">The field or fields asked about.</param>
+        /// <returns>True when every field asked about holds a value.</returns>
         public bool Has(LightEstimateFields field) => (fields & field) == field;
+
     }
 
     // The part of a Light (and its transform) the estimate drives.

@@ -4,25 +4,38 @@ using UnityEngine.XR.ARFoundation;
 
 namespace SailingPlus.ARWater.AR
 {
+    /// <summary>What keeps AR light estimates from reaching the light (<see cref="ARLightEstimation.problems"/>).</summary>
     [Flags]
     public enum LightEstimationProblems
     {
+        /// <summary>Nothing does.</summary>
         None = 0,
-        // No ARCameraManager on this GameObject (or assigned): there are no frames to read estimates from.
+
+        /// <summary>
+        /// No ARCameraManager on this GameObject (or assigned): there are no frames to read estimates from.
+        /// </summary>
         NoCameraManager = 1 << 0,
-        // ARCameraManager.requestedLightEstimation is None: AR Foundation estimates nothing.
+        /// <summary>ARCameraManager.requestedLightEstimation is None: AR Foundation estimates nothing.</summary>
         NotRequested = 1 << 1,
-        // Frames arrive, but the provider estimates none of what was requested (or the device has no AR).
+        /// <summary>
+        /// Frames arrive, but the provider estimates none of what was requested (or the device has no AR).
+        /// </summary>
         NotSupported = 1 << 2,
-        // It estimates only part of what was requested (ARCore has one mode at a time: ambient intensity, or
-        // Environmental HDR); the rest keeps the scene's values.
+        /// <summary>
+        /// It estimates only part of what was requested (ARCore has one mode at a time: ambient intensity, or
+        /// Environmental HDR); the rest keeps the scene's values.
+        /// </summary>
         PartlySupported = 1 << 3,
-        // No target light and no RenderSettings.sun: only the ambient probe can follow the estimate.
+        /// <summary>
+        /// No target light and no RenderSettings.sun: only the ambient probe can follow the estimate.
+        /// </summary>
         NoTargetLight = 1 << 4,
-        // The target light is not directional: URP's main light, which the water's glint and the caustics use, is.
+        /// <summary>
+        /// The target light is not directional: URP's main light, which the water's glint and the caustics use, is.
+        /// </summary>
         NotDirectional = 1 << 5,
 
-        // Nothing to apply at all.
+        /// <summary>Nothing to apply at all.</summary>
         Blocking = NoCameraManager | NotRequested | NotSupported,
     }
 

@@ -7,55 +7,77 @@ using UnityEngine.XR.ARSubsystems;
 
 namespace SailingPlus.ARWater.AR
 {
-    // Why a camera renders with less of the real world's depth than the depth tier needs (Tools~/DESIGN.md, "Depth
-    // tier"). The first group keeps the depth out of the depth buffer (level None: the water renders as the paper's);
-    // the second keeps it out of URP's depth texture (level DepthBuffer: real objects still hide the water).
+    /// <summary>
+    /// Why a camera renders with less of the real world's depth than the depth tier needs (Tools~/DESIGN.md, "Depth
+    /// tier"). The first group keeps the depth out of the depth buffer (level None: the water renders as the paper's);
+    /// the second keeps it out of URP's depth texture (level DepthBuffer: real objects still hide the water).
+    /// </summary>
     [Flags]
     public enum WaterDepthProblems
     {
+        /// <summary>Nothing does: the camera renders with the depth texture.</summary>
         None = 0,
-        // No AROcclusionManager on this camera (or assigned): nobody asks AR Foundation for depth.
+
+        /// <summary>No AROcclusionManager on this camera (or assigned): nobody asks AR Foundation for depth.</summary>
         NoOcclusionManager = 1 << 0,
-        // The AROcclusionManager is disabled.
+        /// <summary>The AROcclusionManager is disabled.</summary>
         OcclusionManagerDisabled = 1 << 1,
-        // Its Environment Depth Mode is Disabled.
+        /// <summary>Its Environment Depth Mode is Disabled.</summary>
         NotRequested = 1 << 2,
-        // This device has no depth (its occlusion descriptor says Unsupported, or it has no AR at all).
+        /// <summary>
+        /// This device has no depth (its occlusion descriptor says Unsupported, or it has no AR at all).
+        /// </summary>
         Unsupported = 1 << 3,
-        // Not known yet: ARCore tells only once its session runs.
+        /// <summary>Not known yet: ARCore tells only once its session runs.</summary>
         SupportUnknown = 1 << 4,
-        // Supported and requested, but no depth is produced (yet): currentEnvironmentDepthMode is Disabled.
+        /// <summary>
+        /// Supported and requested, but no depth is produced (yet): currentEnvironmentDepthMode is Disabled.
+        /// </summary>
         NotRunning = 1 << 5,
-        // Its Occlusion Preference Mode is No Occlusion: the background pass then writes no depth.
+        /// <summary>Its Occlusion Preference Mode is No Occlusion: the background pass then writes no depth.</summary>
         NoOcclusionPreferred = 1 << 6,
-        // No ARCameraBackground drawing (none, disabled, or no camera frame yet): nothing writes the depth.
+        /// <summary>
+        /// No ARCameraBackground drawing (none, disabled, or no camera frame yet): nothing writes the depth.
+        /// </summary>
         NoCameraBackground = 1 << 7,
-        // The AROcclusionManager is on another GameObject than the ARCameraBackground, which takes the one on its own
-        // GameObject (in Awake): this one never gives the background its depth.
+        /// <summary>
+        /// The AROcclusionManager is on another GameObject than the ARCameraBackground, which takes the one on its own
+        /// GameObject (in Awake): this one never gives the background its depth.
+        /// </summary>
         OcclusionManagerElsewhere = 1 << 14,
 
-        // The background renders after the opaques: URP has copied its depth texture by then.
+        /// <summary>The background renders after the opaques: URP has copied its depth texture by then.</summary>
         BackgroundAfterOpaques = 1 << 8,
-        // URP's Depth Texture is off for this camera.
+        /// <summary>URP's Depth Texture is off for this camera.</summary>
         DepthTextureOff = 1 << 9,
-        // The camera's renderer is not a Universal Renderer whose settings can be read.
+        /// <summary>The camera's renderer is not a Universal Renderer whose settings can be read.</summary>
         UnknownRenderer = 1 << 10,
-        // The renderer's Depth Texture Mode is After Transparents: the copy comes after the water has drawn.
+        /// <summary>
+        /// The renderer's Depth Texture Mode is After Transparents: the copy comes after the water has drawn.
+        /// </summary>
         DepthCopyAfterTransparents = 1 << 11,
-        // Force Prepass, forced depth priming or a renderer feature that needs a depth(-normals) prepass (SSAO): the
-        // depth texture comes from a prepass of the virtual objects only.
+        /// <summary>
+        /// Force Prepass, forced depth priming or a renderer feature that needs a depth(-normals) prepass (SSAO): the
+        /// depth texture comes from a prepass of the virtual objects only.
+        /// </summary>
         DepthPrepass = 1 << 12,
-        // MSAA: URP cannot copy multisampled depth on OpenGL ES (ARCore 6.0's API) and renders a prepass instead.
+        /// <summary>
+        /// MSAA: URP cannot copy multisampled depth on OpenGL ES (ARCore 6.0's API) and renders a prepass instead.
+        /// </summary>
         Msaa = 1 << 13,
 
-        // No real-world depth in the depth buffer.
+        /// <summary>No real-world depth in the depth buffer.</summary>
         NoDepth = NoOcclusionManager | OcclusionManagerDisabled | NotRequested | Unsupported | SupportUnknown | NotRunning
                   | NoOcclusionPreferred | NoCameraBackground | OcclusionManagerElsewhere,
-        // Depth in the buffer, not in URP's depth texture.
+        /// <summary>Depth in the buffer, not in URP's depth texture.</summary>
         NoDepthTexture = BackgroundAfterOpaques | DepthTextureOff | UnknownRenderer | DepthCopyAfterTransparents | DepthPrepass | Msaa,
-        // States of the device or of the session's start, not of the project's setup: told, not warned about.
+        /// <summary>
+        /// States of the device or of the session's start, not of the project's setup: told, not warned about.
+        /// </summary>
         Informational = Unsupported | SupportUnknown | NotRunning | NoCameraBackground | OcclusionManagerDisabled,
-        // What a session that is still starting shows on every phone: not told until WaterDepthReporting judges it.
+        /// <summary>
+        /// What a session that is still starting shows on every phone: not told until WaterDepthReporting judges it.
+        /// </summary>
         Transient = SupportUnknown | NotRunning | NoCameraBackground,
     }
 

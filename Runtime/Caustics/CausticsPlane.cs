@@ -4,23 +4,19 @@ using UnityEngine.Rendering;
 
 namespace SailingPlus.ARWater
 {
-    // The paper's caustics plane (section 3.2.3), the alternative to the water's own caustics (CausticsTarget.Plane):
-    // there is no ground mesh in AR, so a quad the size of the water sits just under it (CausticsPlacement: the water
-    // lies on the real ground) and adds the caustic light (additive, never darkening); `depth` is the water depth the
-    // material's sun-map mode pretends.
-    // Its runtime material gets the water's flow block every frame, so the lines move with the water above. Before
-    // each camera, where the real world's depth is in the depth buffer (EnvironmentDepth), it tests its depth nearer
-    // the camera by the water's Edge Softness, as the water does: the quad lies under the real ground; and it draws
-    // before the virtual opaques, so that test meets only the real ground (CausticsPlacement.DrawQueue).
+    /// <summary>
+    /// The paper's caustics plane: light focused by the water's ripples, added onto the real ground under the water
+    /// (used when the water's Caustics Target is Plane).
+    /// </summary>
     [DisallowMultipleComponent]
     [RequireComponent(typeof(MeshFilter), typeof(MeshRenderer))]
     [AddComponentMenu("Sailing+/AR Water/Caustics Plane")]
     public sealed partial class CausticsPlane : MonoBehaviour
     {
-        // The material this plane renders with this session.
+        /// <summary>The material this plane renders with this session.</summary>
         public Material runtimeMaterial => _instance;
 
-        // Whether the caustics draw (the water's effects allow them and there is a material).
+        /// <summary>Whether the caustics draw (the water's effects allow them and there is a material).</summary>
         public bool isActive => _renderer != null && _renderer.enabled && _instance != null;
 
         WaterSurface _source;

@@ -2,16 +2,20 @@ using System;
 
 namespace SailingPlus.ARWater
 {
-    // What reads _ARWaterCameraFeedTex this frame.
+    /// <summary>What reads _ARWaterCameraFeedTex this frame.</summary>
     [Flags]
     public enum CameraFeedReaders
     {
+        /// <summary>Nothing reads the copy.</summary>
         None = 0,
-        // The background plane, drawn only by a planar reflection that renders (reads it at the reflection's size).
+
+        /// <summary>
+        /// The background plane, drawn only by a planar reflection that renders (reads it at the reflection's size).
+        /// </summary>
         BackgroundPlane = 1 << 0,
-        // The analytic reflection (the low tier): the water samples the feed across its pixels.
+        /// <summary>The analytic reflection (the low tier): the water samples the feed across its pixels.</summary>
         AnalyticReflection = 1 << 1,
-        // Refraction without URP's opaque texture (_REFRACTION_FEED).
+        /// <summary>Refraction without URP's opaque texture (_REFRACTION_FEED).</summary>
         Refraction = 1 << 2,
     }
 

@@ -2,35 +2,50 @@ using System;
 
 namespace SailingPlus.ARWater
 {
-    // What the governor does after a frame.
+    /// <summary>What the quality governor did after a frame.</summary>
     public enum GovernorAction
     {
+        /// <summary>Kept the tier.</summary>
         Hold = 0,
+        /// <summary>Stepped the tier down: frames ran over budget.</summary>
         StepDown = 1,
+        /// <summary>Stepped the tier up: there was headroom.</summary>
         StepUp = 2,
     }
 
-    // The governor's thresholds, in frames and milliseconds (WaterQualityGovernor's fields, sanitised by Sanitize).
+    /// <summary>The quality governor's thresholds, in frames and milliseconds (its inspector fields).</summary>
     public struct GovernorSettings
     {
-        // The frame time to keep: 33.3 ms for the AR camera's 30 fps.
+        /// <summary>The frame time to keep: 33.3 ms for the AR camera's 30 fps.</summary>
         public float budgetMs;
-        // Step down when the window's median exceeds budget * (1 + overBudget): a capped frame jitters around the budget.
+        /// <summary>
+        /// Step down when the window's median exceeds budget * (1 + overBudget): a capped frame jitters around the
+        /// budget.
+        /// </summary>
         public float overBudget;
-        // Step up only when the median is below budget * headroom: the band between is where nothing changes.
+        /// <summary>
+        /// Step up only when the median is below budget * headroom: the band between is where nothing changes.
+        /// </summary>
         public float headroom;
-        // Frames whose median decides; the window restarts at every change, so a tier is judged on its own frames.
+        /// <summary>
+        /// Frames whose median decides; the window restarts at every change, so a tier is judged on its own frames.
+        /// </summary>
         public int windowFrames;
-        // Frames in a tier before stepping up (doubled for each failed try of the tier above).
+        /// <summary>Frames in a tier before stepping up (doubled for each failed try of the tier above).</summary>
         public int upHoldFrames;
-        // A step down within this many frames of a step up marks that step up as failed.
+        /// <summary>A step down within this many frames of a step up marks that step up as failed.</summary>
         public int probationFrames;
 
+        /// <summary>The default budget: 33.3 ms, the AR camera's 30 fps.</summary>
         public const float DefaultBudgetMs = 1000f / 30f;
+        /// <summary>The most times the hold before a step up doubles (16 times the Up Hold Frames).</summary>
         public const int MaximumBackoff = 4;
+        /// <summary>The longest window, frames.</summary>
         public const int MaximumWindowFrames = 600;
 
+        /// <summary>The governor's defaults (the component's).</summary>
         public static GovernorSettings Default => new GovernorSettings
+
         {
             budgetMs = DefaultBudgetMs,
             overBudget = 0.05f,

@@ -3,30 +3,33 @@ using UnityEngine;
 
 namespace SailingPlus.ARWater
 {
-    // Keeps the frame within its budget by stepping a water's quality tier: down when the median frame time of a
-    // window exceeds the budget, back up (never above the tier the user chose) when there is clear headroom, with
-    // a hold that doubles after each step up that had to be taken back, so it never flaps. Every decision is
-    // GovernorRules' (through FrameBudgetGovernor); this component reads the frame time, writes the tier and logs
-    // each change once.
+    /// <summary>
+    /// Keeps the frame within its budget by stepping a water's quality tier down when frames run long and back up,
+    /// never above the tier chosen on the water, when there is clear headroom.
+    /// </summary>
     [DisallowMultipleComponent]
     [AddComponentMenu("Sailing+/AR Water/Water Quality Governor")]
     public sealed partial class WaterQualityGovernor : MonoBehaviour
     {
-        // The tier the governor keeps the water at (the water's own while it has not stepped).
+        /// <summary>The tier the governor keeps the water at (the water's own while it has not stepped).</summary>
         public WaterQuality tier => _governor != null ? _governor.state.tier : WaterQuality.High;
 
-        // The tier the user chose: the governor never goes above it.
+        /// <summary>The tier the user chose: the governor never goes above it.</summary>
         public WaterQuality ceiling => _governor != null ? _governor.ceiling : WaterQuality.High;
 
+        /// <summary>What the governor did after the last frame.</summary>
         public GovernorAction lastAction => _lastAction;
 
-        // Raised when the governor steps the water's tier (after it set WaterSurface.quality).
+
+        /// <summary>Raised when the governor steps the water's tier (after it set WaterSurface.quality).</summary>
         public event System.Action<WaterQualityGovernor> tierChanged;
 
-        // Median frame cost (ms) of the current window; NaN until the window is full.
+        /// <summary>Median frame cost (ms) of the current window; NaN until the window is full.</summary>
         public float median => _governor != null ? _governor.median : float.NaN;
 
-        // Whether the last frame's cost came from FrameTimingManager rather than the frame interval.
+        /// <summary>
+        /// Whether the last frame's cost came from FrameTimingManager rather than the frame interval.
+        /// </summary>
         public bool usesFrameTimings => _hadTimings;
 
         FrameBudgetGovernor _governor;

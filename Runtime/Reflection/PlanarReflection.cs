@@ -7,9 +7,10 @@ using UnityEngine.Rendering.Universal;
 
 namespace SailingPlus.ARWater
 {
-    // The paper's planar reflection (section 3.2.1) for one water. Before each Game (and Scene view) camera
-    // renders, a hidden camera that this instance owns renders the boats and the background plane mirrored
-    // about the water, with the water as its near plane, into a texture the water material samples.
+    /// <summary>
+    /// The paper's planar reflection: a hidden camera renders the boats and the background plane mirrored about the
+    /// water into a texture the water samples.
+    /// </summary>
     [DisallowMultipleComponent]
     [RequireComponent(typeof(WaterSurface))]
     [AddComponentMenu("Sailing+/AR Water/Planar Reflection")]
@@ -17,42 +18,52 @@ namespace SailingPlus.ARWater
     {
         #region Public state
 
-        // The hidden camera of this instance (null until the first reflection is rendered).
+        /// <summary>The hidden camera of this instance (null until the first reflection is rendered).</summary>
         public Camera reflectionCamera => _camera;
 
+        /// <summary>The water this reflection belongs to (on the same GameObject).</summary>
         public WaterSurface water => _water;
 
-        // The background plane's layer, always drawn by the reflection (set by BackgroundPlane; -1: none).
+
+        /// <summary>
+        /// The background plane's layer, always drawn by the reflection (set by BackgroundPlane; -1: none).
+        /// </summary>
         public int backgroundLayer
         {
             get => _backgroundLayer;
             set => _backgroundLayer = LayerRules.IsLayer(value) ? value : LayerRules.NoLayer;
         }
 
-        // Smallest width and height of the background plane (set by BackgroundPlane from its minimumSize, so
-        // that the analytic tier maps the camera image onto the rectangle the planar tier's quad covers).
+        /// <summary>
+        /// Smallest width and height of the background plane (set by BackgroundPlane from its minimumSize, so that the
+        /// analytic tier maps the camera image onto the rectangle the planar tier's quad covers).
+        /// </summary>
         public float backgroundMinimumSize
         {
             get => _backgroundMinimumSize;
             set => _backgroundMinimumSize = WaterValidation.IsFinite(value) ? Mathf.Max(0f, value) : DefaultBackgroundMinimumSize;
         }
 
-        // BackgroundPlane's default minimumSize (its field's initializer, 1f): what the analytic tier uses while no
-        // BackgroundPlane says otherwise.
+        /// <summary>
+        /// BackgroundPlane's default minimumSize (its field's initializer, 1f): what the analytic tier uses while no
+        /// BackgroundPlane says otherwise.
+        /// </summary>
         public const float DefaultBackgroundMinimumSize = 1f;
 
-        // What the last candidate camera got (for the inspector).
+        /// <summary>What the last candidate camera got (for the inspector).</summary>
         public ReflectionDecision lastDecision => _lastDecision;
 
-        // The texture format reflections render into on this device.
+        /// <summary>The texture format reflections render into on this device.</summary>
         public GraphicsFormat textureFormat => _format;
 
-        // Raised right before the reflection renders for a camera, with that camera and the background
-        // plane's pose for it: BackgroundPlane moves its plane here, so the plane faces the very camera
-        // (and AR pose) the reflection is rendered for.
+        /// <summary>
+        /// Raised right before the reflection renders for a camera, with that camera and the background plane's pose
+        /// for it: BackgroundPlane moves its plane here, so the plane faces the very camera (and AR pose) the
+        /// reflection is rendered for.
+        /// </summary>
         public event Action<Camera, Pose> beforeReflectionRender;
 
-        // Whether a camera is any instance's reflection camera.
+        /// <summary>Whether a camera is any instance's reflection camera.</summary>
         public static bool IsReflectionCamera(Camera camera) => s_ReflectionCameras.Contains(camera);
 
         #endregion

@@ -2,18 +2,23 @@ using UnityEngine;
 
 namespace SailingPlus.ARWater
 {
-    // What PlanarReflection does for a camera that is about to render.
+    /// <summary>What PlanarReflection does for a camera that is about to render.</summary>
     public enum ReflectionDecision
     {
-        // Not a camera to reflect for (preview, reflection, our own camera, or it does not draw the water): leave it alone.
+        /// <summary>
+        /// Not a camera to reflect for (preview, reflection, our own camera, or it does not draw the water): leave it
+        /// alone.
+        /// </summary>
         Ignore = 0,
-        // Render the reflection for this camera.
+        /// <summary>Render the reflection for this camera.</summary>
         Render = 1,
-        // The camera is on or below the water: nothing to reflect; bind a black reflection.
+        /// <summary>The camera is on or below the water: nothing to reflect; bind a black reflection.</summary>
         SkipBelowWater = 2,
-        // The water is outside the camera's view: bind a black reflection, render nothing.
+        /// <summary>The water is outside the camera's view: bind a black reflection, render nothing.</summary>
         SkipOutOfView = 3,
-        // The camera's matrices (or the ones derived from them) are not finite: bind a black reflection.
+        /// <summary>
+        /// The camera's matrices (or the ones derived from them) are not finite: bind a black reflection.
+        /// </summary>
         SkipInvalidMatrices = 4,
     }
 

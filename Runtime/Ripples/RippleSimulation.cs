@@ -3,17 +3,31 @@ using UnityEngine;
 
 namespace SailingPlus.ARWater
 {
-    // The coefficients of one simulation step (RippleSimulation.Coefficients): what the shader's Step pass gets.
+    /// <summary>
+    /// The coefficients of one simulation step (RippleSimulation.Coefficients): what the shader's Step pass gets.
+    /// </summary>
     public readonly struct RippleCoefficients
     {
-        // (c dt / dx)^2 and (c dt / dz)^2: the Laplacian's weights along the texture's x (water local X) and y (local Z).
+        /// <summary>
+        /// (c dt / dx)^2 and (c dt / dz)^2: the Laplacian's weights along the texture's x (water local X) and y (local
+        /// Z).
+        /// </summary>
         public readonly float kx, kz;
-        // Damping per step inside (a = damping rate * dt) and on the edge cells (a plus the edge loss).
+        /// <summary>
+        /// Damping per step inside (a = damping rate * dt) and on the edge cells (a plus the edge loss).
+        /// </summary>
         public readonly float damping, edgeDamping;
-        // The wave speed after the stability clamp, metres per second.
+        /// <summary>The wave speed after the stability clamp, metres per second.</summary>
         public readonly float waveSpeed;
 
+        /// <summary>The coefficients as given.</summary>
+        /// <param name="kx">(c dt / dx)^2.</param>
+        /// <param name="kz">(c dt / dz)^2.</param>
+        /// <param name="damping">Damping per step inside.</param>
+        /// <param name="edgeDamping">Damping per step on the edge cells.</param>
+        /// <param name="waveSpeed">The wave speed after the stability clamp, metres per second.</param>
         public RippleCoefficients(float kx, float kz, float damping, float edgeDamping, float waveSpeed)
+
         {
             this.kx = kx;
             this.kz = kz;

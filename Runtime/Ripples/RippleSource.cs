@@ -3,9 +3,10 @@ using UnityEngine;
 
 namespace SailingPlus.ARWater
 {
-    // Something that makes waves where it meets the water (the sample's boats): every WaterRipples near it pushes the
-    // surface down under it in proportion to how far it moved this frame (its speed times the frame time), so a
-    // moving boat leaves a wake and a still one none. Only its position counts; it needs no collider or rigidbody.
+    /// <summary>
+    /// Makes waves where this transform meets the water, in proportion to how far it moved this frame: a moving boat
+    /// leaves a wake, a still one none.
+    /// </summary>
     [DisallowMultipleComponent]
     [AddComponentMenu("Sailing+/AR Water/Ripple Source")]
     public sealed partial class RippleSource : MonoBehaviour
@@ -21,11 +22,13 @@ namespace SailingPlus.ARWater
         bool _hasLastPosition;
         float _travelled;
 
-        // The world point that touches the water.
+        /// <summary>The world point that touches the water.</summary>
         public Vector3 contactPoint => transform.TransformPoint(_contactOffset);
 
-        // How far the contact point moved over the last frame, world units (0 on its first frame and after a teleport
-        // of more than teleportDistance).
+        /// <summary>
+        /// How far the contact point moved over the last frame, world units (0 on its first frame and after a teleport
+        /// of more than teleportDistance).
+        /// </summary>
         public float travelled => _travelled;
 
         void OnEnable()

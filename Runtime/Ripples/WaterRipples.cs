@@ -5,12 +5,10 @@ using UnityEngine.Rendering;
 
 namespace SailingPlus.ARWater
 {
-    // Waves on the water (Tools~/DESIGN.md, "Ripples"): the damped 2D wave equation (RippleSimulation) in a small
-    // render texture over the water's extent, stepped by Shaders/WaterRipples.shader at a fixed rate, whatever the
-    // frame rate. Every frame, right after the water pushed its flow (flowUpdated), it gathers the RippleSources that
-    // touch the water and the drops (Drop, e.g. a tap), adds up to 16 of them in one Sources pass, runs the steps that
-    // are due, and gives the water the state (_RippleTex, keyword _RIPPLES): the water adds the ripples' slope to its
-    // flow normals before refraction, reflection, glint and caustics. Disabled or absent: _RIPPLES is off.
+    /// <summary>
+    /// Waves on the water: boats (<see cref="RippleSource"/>) and drops (<see cref="Drop"/>) make ripples that spread,
+    /// reflect at the water's edges and die away, whatever the frame rate.
+    /// </summary>
     [DisallowMultipleComponent]
     [RequireComponent(typeof(WaterSurface))]
     [AddComponentMenu("Sailing+/AR Water/Water Ripples")]
@@ -18,38 +16,49 @@ namespace SailingPlus.ARWater
     {
         #region Public state
 
-        // The state the water samples (r height now, g a step ago, millimetres; ba its slope), null while off.
+        /// <summary>
+        /// The state the water samples (r height now, g a step ago, millimetres; ba its slope), null while off.
+        /// </summary>
         public RenderTexture texture => _running ? _state[_current] : null;
 
-        // Whether the simulation runs (a shader, a supported format, a ready water).
+        /// <summary>Whether the simulation runs (a shader, a supported format, a ready water).</summary>
         public bool isRunning => _running;
 
+        /// <summary>The simulation texture's size in cells.</summary>
         public Vector2Int resolution => _resolution;
 
+        /// <summary>The simulation texture's format on this device (a half-float RGBA format).</summary>
         public GraphicsFormat textureFormat => _format;
 
-        // The coefficients of the last step, after the stability clamp (effective wave speed included).
+
+        /// <summary>
+        /// The coefficients of the last step, after the stability clamp (effective wave speed included).
+        /// </summary>
         public RippleCoefficients coefficients => _coefficients;
 
-        // Simulation steps run (or skipped after a hitch) since the simulation (re)started.
+        /// <summary>Simulation steps run (or skipped after a hitch) since the simulation (re)started.</summary>
         public long stepCount => _stepsDone;
 
-        // Sources and drops waiting for the next Sources pass.
+        /// <summary>Sources and drops waiting for the next Sources pass.</summary>
         public int pendingSources => _pendingCount;
 
-        // Up to this many sources enter one Sources pass (the shader's ARWATER_RIPPLE_SOURCES_PER_PASS); more wait
-        // for the next frame's.
+        /// <summary>
+        /// Up to this many sources enter one Sources pass (the shader's ARWATER_RIPPLE_SOURCES_PER_PASS); more wait for
+        /// the next frame's.
+        /// </summary>
         public const int SourcesPerPass = 16;
 
-        // Drops and sources waiting at most; beyond, Drop returns false.
+        /// <summary>Drops and sources waiting at most; beyond, Drop returns false.</summary>
         public const int MaximumPending = 256;
 
-        // Steps run in one frame at most: after a longer hitch the backlog is skipped.
+        /// <summary>Steps run in one frame at most: after a longer hitch the backlog is skipped.</summary>
         public const int MaximumStepsPerFrame = 8;
 
-        // Drops a ring: the surface raised by `height` millimetres at `worldPoint` (over `radius` world units; 0: the
-        // Drop Radius), at the next step. False (nothing queued) while the ripples are off, when the point is not on
-        // the water, or when MaximumPending drops are already waiting.
+        /// <summary>Drops a ring on the water at the next simulation step (the sample's tap).</summary>
+        /// <param name="worldPoint">Where, on the water.</param>
+        /// <param name="height">How far the surface is raised, millimetres.</param>
+        /// <param name="radius">The ring's radius, world units; 0: the Drop Radius.</param>
+        /// <returns>False, with nothing queued, while the ripples are off, off the water, or when <see cref="MaximumPending"/> drops wait.</returns>
         public bool Drop(Vector3 worldPoint, float height, float radius = 0f)
         {
             if (!_running || _water == null) return false;

@@ -1,44 +1,44 @@
 namespace SailingPlus.ARWater
 {
-    // How much the water costs. The tier caps what the effect toggles ask for (WaterEffects.Resolve).
+    /// <summary>How much the water may cost; the tier caps what the effect toggles ask for.</summary>
     public enum WaterQuality
     {
-        // One pass, no second camera: analytic background reflection, no caustics.
+        /// <summary>One pass, no second camera: analytic background reflection, no caustics.</summary>
         Low = 0,
-        // Planar reflection at no more than half width and half height (the paper's quarter resolution), no caustics.
+        /// <summary>Planar reflection at up to half width and height (the paper's quarter resolution), no caustics.</summary>
         Medium = 1,
-        // Everything the toggles ask for, at the configured reflection resolution.
+        /// <summary>Everything the toggles ask for, at the configured reflection resolution.</summary>
         High = 2,
     }
 
-    // Where the caustics are drawn (WaterSurface.causticsTarget).
+    /// <summary>Where the caustics are drawn (<see cref="WaterSurface.causticsTarget"/>).</summary>
     public enum CausticsTarget
     {
-        // The water lights what it shows through itself with the baked caustic map (_CAUSTICS on the water): strictly
-        // inside its outline, no extra pass; needs refraction (without it the water has nothing to light).
+        /// <summary>The water lights what it shows through itself: no extra pass, inside its outline; needs refraction.</summary>
         Water = 0,
-        // The paper's ground plane (a CausticsPlane under the water), drawn additively before the opaque copy.
+        /// <summary>The paper's ground plane: a <see cref="CausticsPlane"/> under the water draws them additively.</summary>
         Plane = 1,
     }
 
-    // Matches the shader's [KeywordEnum(Off, Planar, Analytic)] _Reflection.
+    /// <summary>How the water reflects (matches the shader's <c>[KeywordEnum(Off, Planar, Analytic)] _Reflection</c>).</summary>
     public enum ReflectionMode
     {
+        /// <summary>No reflection.</summary>
         Off = 0,
-        // A second camera renders the mirrored scene (boats and the background plane).
+        /// <summary>A second camera renders the mirrored scene (boats and the background plane).</summary>
         Planar = 1,
-        // The shader intersects the reflected ray with the background plane: no second camera.
+        /// <summary>The shader intersects the reflected ray with the background plane: no second camera.</summary>
         Analytic = 2,
     }
 
-    // What the refraction samples for a camera.
+    /// <summary>What the refraction samples for a camera (<see cref="WaterSurface.refractionSource"/>).</summary>
     public enum RefractionSource
     {
-        // Refraction is off, or nothing to sample: the shader keyword _REFRACTION is off.
+        /// <summary>Refraction is off, or there is nothing to sample.</summary>
         None = 0,
-        // URP's opaque texture (_CameraOpaqueTexture): camera image, opaque boats and caustics.
+        /// <summary>URP's opaque texture: the camera image, opaque boats and caustics.</summary>
         OpaqueTexture = 1,
-        // The copy of the AR camera image (_ARWaterCameraFeedTex, keyword _REFRACTION_FEED).
+        /// <summary>The copy of the AR camera image (<c>ARCameraFeed</c>), when the opaque texture is unavailable.</summary>
         CameraFeed = 2,
     }
 }

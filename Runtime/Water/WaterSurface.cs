@@ -5,9 +5,10 @@ using UnityEngine.Rendering.Universal;
 
 namespace SailingPlus.ARWater
 {
-    // The water plane: its transform's up and position define the plane, `size` its extent. It renders with a
-    // runtime copy of the water material that it owns, pushes the flow phase to it every frame, sets its
-    // keywords from the quality tier and toggles, and gives the other components the plane.
+    /// <summary>
+    /// The water: a flow-distorted, reflecting, refracting plane through this transform (its up is the plane's normal)
+    /// of <see cref="size"/> metres, rendered with its own copy of the water material.
+    /// </summary>
     [DisallowMultipleComponent]
     [RequireComponent(typeof(MeshFilter), typeof(MeshRenderer))]
     [AddComponentMenu("Sailing+/AR Water/Water Surface")]
@@ -15,30 +16,34 @@ namespace SailingPlus.ARWater
     {
         #region Public state
 
-        // The material the water renders with this session (null while disabled or without a material).
+        /// <summary>The copy of the water material the water renders with (null while disabled or without a material).</summary>
         public Material runtimeMaterial => _instance;
 
+        /// <summary>The effects that run: the toggles, capped by the quality tier and by what is missing.</summary>
         public WaterEffects effects => _effects;
 
+        /// <summary>What is wrong with the water's inputs (<see cref="WaterProblems.None"/> when nothing is).</summary>
         public WaterProblems problems => _problems;
 
-        // The refraction source of the last Game camera that drew the water.
+        /// <summary>What the refraction sampled for the last Game camera that drew the water.</summary>
         public RefractionSource refractionSource => _gameCameraSource;
 
-        // The real world's depth the last Game camera rendered the water with (EnvironmentDepth, published by
-        // ARWaterDepth): None on a phone without depth, as in the paper.
+        /// <summary>The real world's depth the last Game camera drew the water with (None on a phone without depth).</summary>
         public EnvironmentDepthLevel environmentDepth => _gameCameraDepth;
 
-        // Enabled, with a material and a valid plane and size.
+        /// <summary>True while enabled with a material and a valid plane and size.</summary>
         public bool isReady => _instance != null && (_problems & WaterProblems.Fatal) == 0;
 
+        /// <summary>The water's layer (its GameObject's); the planar reflection never draws it.</summary>
         public int layer => gameObject.layer;
 
+        /// <summary>A point on the water's plane: the transform's position.</summary>
         public Vector3 center => transform.position;
 
+        /// <summary>The plane's normal: the transform's up.</summary>
         public Vector3 up => transform.up;
 
-        // The extent in world units (the mesh is built from `size` in local units).
+        /// <summary>Width and length in world units (<see cref="size"/> times the transform's scale).</summary>
         public Vector2 worldSize
         {
             get
@@ -48,7 +53,9 @@ namespace SailingPlus.ARWater
             }
         }
 
-        // The water's plane (unit normal `up`, through `center`); false, with a zero plane, when its pose is not finite.
+        /// <summary>The water's plane (normal <see cref="up"/>, through <see cref="center"/>).</summary>
+        /// <param name="plane">The plane; a zero plane when the result is false.</param>
+        /// <returns>False when the transform's pose is not finite.</returns>
         public bool TryGetPlane(out Plane plane)
         {
             bool valid = TryGetPlaneVector(out Vector4 p);
@@ -59,9 +66,12 @@ namespace SailingPlus.ARWater
         // The same as (a, b, c, d) with ax + by + cz + d = 0: the form the reflection math and the shaders take.
         internal bool TryGetPlaneVector(out Vector4 plane) => PlanarReflectionMath.TryMakePlane(center, up, out plane);
 
-        // The surface current at a world point (metres a second, along the water's plane): where its ripples drift, for
-        // boats that should drift with them (SurfaceCurrent). Zero off the water, while it is not ready, without a
-        // flow map, or when the flow map has no Read/Write (said once: turn it on in its import settings).
+        /// <summary>The surface current at a point, for boats that drift with the water (the drift the shader gives the ripples there).</summary>
+        /// <param name="worldPosition">A world point; it is projected onto the water along <see cref="up"/>.</param>
+        /// <returns>
+        /// Metres a second along the water's plane; zero off the water, while it is not ready, without a flow map, or
+        /// when the flow map has no Read/Write (said once in the Console).
+        /// </returns>
         public Vector3 SampleFlow(Vector3 worldPosition)
         {
             if (!isReady || !WaterValidation.IsValidSize(_size)) return Vector3.zero;
@@ -84,7 +94,11 @@ namespace SailingPlus.ARWater
             return t.TransformVector(Vector3.right).normalized * current.x + t.TransformVector(Vector3.forward).normalized * current.y;
         }
 
-        // World corners of the water quad, in the order of QuadMesh.Horizontal.
+        /// <summary>The world corners of the water's rectangle: (-x, -z), (-x, +z), (+x, +z), (+x, -z) in its local axes.</summary>
+        /// <param name="c0">The corner at local (-x, -z).</param>
+        /// <param name="c1">The corner at local (-x, +z).</param>
+        /// <param name="c2">The corner at local (+x, +z).</param>
+        /// <param name="c3">The corner at local (+x, -z).</param>
         public void GetCorners(out Vector3 c0, out Vector3 c1, out Vector3 c2, out Vector3 c3)
         {
             float hx = _size.x * 0.5f, hz = _size.y * 0.5f;
@@ -95,17 +109,18 @@ namespace SailingPlus.ARWater
             c3 = t.TransformPoint(new Vector3(hx, 0f, -hz));
         }
 
-        // Raised every frame after the flow phase was pushed (CausticsPlane copies the flow block then).
+        /// <summary>Raised every frame after the water pushed its flow phase to its material (CausticsPlane copies it then).</summary>
         public event Action<WaterSurface> flowUpdated;
 
-        // Raised when `problems` changes (first in the first LateUpdate, once every component has registered).
+        /// <summary>Raised when <see cref="problems"/> changes (the first time in the first LateUpdate).</summary>
         public event Action<WaterSurface> problemsChanged;
 
-        // Raised when `effects` changes: a toggle, the quality tier (a user's or WaterQualityGovernor's) or a problem.
+        /// <summary>Raised when <see cref="effects"/> changes: a toggle, the quality tier or a problem.</summary>
         public event Action<WaterSurface> effectsChanged;
 
-        // Raised when `environmentDepth` changes, before the Game camera that brought the change renders.
+        /// <summary>Raised when <see cref="environmentDepth"/> changes, before the Game camera that brought the change renders.</summary>
         public event Action<WaterSurface> environmentDepthChanged;
+
 
         #endregion
 

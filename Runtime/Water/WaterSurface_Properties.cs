@@ -16,18 +16,30 @@ namespace SailingPlus.ARWater
         [SerializeField, Tooltip("The package's ARWaterVariants collection (Shaders/). A player build keeps only the effect variants its materials use or a collection it references lists; this keeps every variant the component switches at run time, and warms them up when the water is enabled.")]
         ShaderVariantCollection _shaderVariants = null;
 
+        /// <summary>
+        /// The water material (a Sailing+/AR Water/Water material). Empty: the MeshRenderer's material. The component
+        /// renders with its own copy and never changes this asset.
+        /// </summary>
         public Material material
         {
             get => _material;
             set { _material = value; _dirty = true; }
         }
 
+        /// <summary>
+        /// Width (local X) and length (local Z) of the water, world units. The component builds its quad mesh from it.
+        /// </summary>
         public Vector2 size
         {
             get => _size;
             set { _size = value; _dirty = true; }
         }
 
+        /// <summary>
+        /// The package's ARWaterVariants collection (Shaders/). A player build keeps only the effect variants its
+        /// materials use or a collection it references lists; this keeps every variant the component switches at run
+        /// time, and warms them up when the water is enabled.
+        /// </summary>
         public ShaderVariantCollection shaderVariants
         {
             get => _shaderVariants;
@@ -57,43 +69,60 @@ namespace SailingPlus.ARWater
         [SerializeField, Tooltip("Water: the water lights what is seen through it (needs refraction; no extra pass). Plane: the paper's CausticsPlane under the water draws them.")]
         CausticsTarget _causticsTarget = CausticsTarget.Water;
 
+        /// <summary>
+        /// Low: analytic background reflection, no second camera, no caustics. Medium: planar reflection at up to half
+        /// width and height, no caustics. High: everything below.
+        /// </summary>
         public WaterQuality quality
         {
             get => _quality;
             set { _quality = value; _dirty = true; }
         }
 
+        /// <summary>Flow-map distorted normals. Off: a flat mirror (the paper's base shader).</summary>
         public bool distortion
         {
             get => _distortion;
             set { _distortion = value; _dirty = true; }
         }
 
+        /// <summary>Screen-space refraction of what is under the water.</summary>
         public bool refraction
         {
             get => _refraction;
             set { _refraction = value; _dirty = true; }
         }
 
+        /// <summary>
+        /// Planar: a second camera renders the boats and the background plane mirrored. Analytic: the shader intersects
+        /// the reflected ray with the background plane.
+        /// </summary>
         public ReflectionMode reflection
         {
             get => _reflection;
             set { _reflection = value; _dirty = true; }
         }
 
+        /// <summary>Caustics: light focused by the ripples, drawn where Caustics Target says.</summary>
         public bool caustics
         {
             get => _caustics;
             set { _caustics = value; _dirty = true; }
         }
 
+        /// <summary>
+        /// Water: the water lights what is seen through it (needs refraction; no extra pass). Plane: the paper's
+        /// CausticsPlane under the water draws them.
+        /// </summary>
         public CausticsTarget causticsTarget
         {
             get => _causticsTarget;
             set { _causticsTarget = value; _dirty = true; }
         }
 
-        public WaterEffectToggles toggles => new WaterEffectToggles(_distortion, _refraction, _reflection, _caustics);
+        /// <summary>The effect toggles as set on the inspector, before the tier and problems cap them.</summary>
+        public WaterEffectToggles toggles =>
+ new WaterEffectToggles(_distortion, _refraction, _reflection, _caustics);
 
         #endregion
 

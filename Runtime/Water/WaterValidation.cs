@@ -4,20 +4,30 @@ using UnityEngine;
 
 namespace SailingPlus.ARWater
 {
-    // What is wrong with a WaterSurface's inputs. Fatal ones switch every effect off.
+    /// <summary>What is wrong with a water's inputs (<see cref="WaterSurface.problems"/>); the fatal ones turn every effect off.</summary>
     [Flags]
     public enum WaterProblems
     {
+        /// <summary>Nothing is wrong.</summary>
         None = 0,
+        /// <summary>No water material on the component or its MeshRenderer (fatal).</summary>
         MissingMaterial = 1 << 0,
+        /// <summary>The size is zero, negative or not finite (fatal).</summary>
         ZeroSize = 1 << 1,
+        /// <summary>The transform's position or rotation is not finite (fatal).</summary>
         InvalidTransform = 1 << 2,
+        /// <summary>The water is not level: caustics are off (they model the sun straight above).</summary>
         NotHorizontal = 1 << 3,
+        /// <summary>The material has no flow map: distortion is off.</summary>
         MissingFlowMap = 1 << 4,
+        /// <summary>The material has no normal map: distortion is off.</summary>
         MissingNormalMap = 1 << 5,
+        /// <summary>The render pipeline is not URP: the planar reflection falls back to the analytic one.</summary>
         PipelineNotUniversal = 1 << 6,
+        /// <summary>Planar reflection is asked for without an enabled PlanarReflection: the analytic one runs instead.</summary>
         MissingPlanarReflection = 1 << 7,
 
+        /// <summary>The problems that turn every effect off.</summary>
         Fatal = MissingMaterial | ZeroSize | InvalidTransform,
     }
 
