@@ -5,7 +5,7 @@ Shader "Sailing+/AR Water/Background Plane"
     Properties
     {
         // Multiplies the camera image (the reflection of a bright room can be toned down).
-        _Brightness("Brightness", Range(0, 4)) = 1
+        _Brightness("Camera Image Brightness", Range(0, 4)) = 1
     }
 
     SubShader

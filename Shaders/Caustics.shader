@@ -25,7 +25,7 @@ Shader "Sailing+/AR Water/Caustics"
         _CausticsColor("Caustics Color", Color) = (1, 1, 1, 1)
         // Water depth the sun-map lookup pretends, world units; set by C# (CausticsPlane.depth). The quad itself
         // lies just under the surface, on the real ground the AR water stands on.
-        _CausticsDepth("Depth", Range(0, 2)) = 0.2
+        _CausticsDepth("Sun Map Water Depth (m)", Range(0, 2)) = 0.2
         // Sun-map UV per unit of refracted-ray slope and depth: the lookup leaves the centre by slope * depth * scale.
         // The shipped normal map refracts the sunlight to slopes of about 0.06 (RMS), so at the default depth 0.2
         // a scale of 20 moves the lookup by ~0.25, beyond the sun disk's radius of 0.1 for most fragments: cells
@@ -35,7 +35,7 @@ Shader "Sailing+/AR Water/Caustics"
         // Refractive index of water over air.
         _RefractiveIndex("Refractive Index", Range(1, 2)) = 1.33
         // As the water: normal-map tiles per metre (CausticsPlane copies the water's value every frame).
-        _Tiling("Tiling", Range(0.05, 20)) = 1
+        _Tiling("Tiling (per metre)", Range(0.05, 20)) = 1
         // As the water: flow cycles per second, read by C# for _FlowPhase.
         _FlowSpeed("Flow Speed", Range(0, 2)) = 0.375
         // As the water: flow-map distortion.
@@ -43,7 +43,7 @@ Shader "Sailing+/AR Water/Caustics"
         // As the water: flow offset.
         _FlowOffset("Flow Offset", Range(-1, 1)) = -0.5
         // As the water: UV jump per phase (xy), read by C# for _FlowPhase.
-        _Jump("Jump (XY)", Vector) = (0.24, 0.2, 0, 0)
+        _Jump("Flow Jump (XY)", Vector) = (0.24, 0.2, 0, 0)
         // As the water: normal-map strength.
         _NormalStrength("Normal Strength", Range(0, 2)) = 0.4
         // As the water: its world size in metres, copied by C# with the flow block (UV times it: per-metre tiling).
@@ -59,7 +59,7 @@ Shader "Sailing+/AR Water/Caustics"
         // Inspector toggle of _CAUSTICS (off: adds nothing, no texture sample); not set from C#.
         [Toggle(_CAUSTICS)] _Caustics("Caustics", Float) = 1
         // Inspector choice of the light: the baked caustic map (default) or the paper's sun-map ray; not set from C#.
-        [KeywordEnum(Baked, SunMap)] _CausticsMode("Mode", Float) = 0
+        [KeywordEnum(Baked, SunMap)] _CausticsMode("Caustics Mode", Float) = 0
     }
 
     SubShader

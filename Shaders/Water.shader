@@ -27,7 +27,7 @@ Shader "Sailing+/AR Water/Water"
         // Shifts the distortion of each cycle (Catlike Coding's flow offset; -0.5 centres it).
         _FlowOffset("Flow Offset", Range(-1, 1)) = -0.5
         // UV jump per phase (xy), so the still movement never looks directional; read by C# for _FlowPhase.
-        _Jump("Jump (XY)", Vector) = (0.24, 0.2, 0, 0)
+        _Jump("Flow Jump (XY)", Vector) = (0.24, 0.2, 0, 0)
         // Normal-map strength: 0.4 tilts the ripples by about 7 degrees (RMS), calm shallow water; the map's own 17
         // degrees (1) reads as wind-whipped foil under the glint.
         _NormalStrength("Normal Strength", Range(0, 2)) = 0.4
