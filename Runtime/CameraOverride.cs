@@ -4,9 +4,8 @@ namespace SailingPlus.ARWater
 {
     internal static class CameraOverride
     {
-        // What URP does for a camera setting with a per-camera override (Opaque Texture, Depth Texture): the camera's
-        // own override, or the pipeline asset's setting when it has no UniversalAdditionalCameraData (Scene view) or
-        // says "Use Pipeline Settings".
+        // A per-camera override (Opaque or Depth Texture) as URP resolves it; no camera data (Scene view): the pipeline's
+        // (URP 17.0.4 UniversalAdditionalCameraData.requiresColorTexture).
         public static bool Resolve(bool hasCameraData, CameraOverrideOption cameraOption, bool pipelineSetting)
         {
             if (!hasCameraData || cameraOption == CameraOverrideOption.UsePipelineSettings) return pipelineSetting;

@@ -64,7 +64,7 @@ namespace SailingPlus.ARWater.Editor
                 s.mainRendererIndex = RendererIndex(c.pipeline, c.mainCameraData != null ? ReadInt(c.mainCameraData, k_CameraRendererIndex, -1) : -1);
                 c.mainRenderer = Renderer(c.pipeline, s.mainRendererIndex);
                 s.mainRendererHasARBackground = Has<ARBackgroundRendererFeature>(c.mainRenderer);
-                s.mainCameraOpaqueTexture = RefractionRules.OpaqueTextureAvailable(c.mainCameraData != null,
+                s.mainCameraOpaqueTexture = CameraOverride.Resolve(c.mainCameraData != null,
                     c.mainCameraData != null ? c.mainCameraData.requiresColorOption : CameraOverrideOption.UsePipelineSettings,
                     c.pipeline != null && c.pipeline.supportsCameraOpaqueTexture);
                 s.mainCameraDepthTexture = CameraOverride.Resolve(c.mainCameraData != null,

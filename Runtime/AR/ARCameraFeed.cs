@@ -71,9 +71,7 @@ namespace SailingPlus.ARWater.AR
             _background = GetComponent<ARCameraBackground>();
             _manager = GetComponent<ARCameraManager>();
             _command ??= new CommandBuffer { name = "Sailing+ AR Water camera feed copy" };
-            // After every Update (ARCameraManager raises its frame there and ARCameraBackground sets the
-            // material's textures and display matrix) and before any camera renders, so the copy is ready for
-            // the reflection rendered from the first camera's beginCameraRendering.
+            // After ARCameraBackground set this frame's textures (Update), before the first camera's reflection needs the copy.
             _onBeforeRender ??= OnBeforeRender;
             Application.onBeforeRender += _onBeforeRender;
             _onFrameReceived ??= OnFrameReceived;

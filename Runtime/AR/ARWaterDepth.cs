@@ -85,9 +85,7 @@ namespace SailingPlus.ARWater.AR
                 _report.Report((int)report, WaterDepthRules.Describe(report), this, WaterDepthRules.IsWarning(report));
         }
 
-        // The depth image the background wrote this frame's depth from, and the display transform it maps the screen
-        // with (the background material's, as ARCore's shader reads it), only where the water reads it (DepthTexture);
-        // none yet (the getter's null before the first depth image), or no level for it: withdrawn.
+        // The depth image and display transform the background used, only at DepthTexture; none yet: withdrawn.
         void PublishImage()
         {
             Texture2D image = _level == EnvironmentDepthLevel.DepthTexture && _manager != null ? _manager.environmentDepthTexture : null;
@@ -132,10 +130,7 @@ namespace SailingPlus.ARWater.AR
             return s;
         }
 
-        // The renderer data of the renderer URP uses for this camera: the asset's list entry whose renderer is the
-        // camera's (UniversalAdditionalCameraData.scriptableRenderer, or the asset's default without camera data), and
-        // whether its features force a depth prepass (WaterDepthRules.PrepassFeature). Read here only: a feature
-        // switched on or off later counts once the renderer or the asset changes, or the component is enabled again.
+        // The camera's renderer data and its prepass features, read when the renderer or asset changes (or on enable).
         void ResolveRenderer(UniversalRenderPipelineAsset pipeline)
         {
             ScriptableRenderer renderer = pipeline == null ? null : _hasCameraData ? _cameraData.scriptableRenderer : pipeline.scriptableRenderer;

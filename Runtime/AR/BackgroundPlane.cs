@@ -203,9 +203,7 @@ namespace SailingPlus.ARWater.AR
         {
             Transform t = transform;
             t.SetPositionAndRotation(pose.position, pose.rotation);
-            // The reflection camera sees the plane through the camera's mirror image under the water, with the
-            // camera's own (AR, off-centre) projection: the size covers that view, pitch included. PlanarReflection
-            // gives the analytic tier the same size from the same call.
+            // Sized for the reflection camera's mirrored view, pitch included; the analytic tier gets the same size.
             WaterSurface water = _boundReflection != null ? _boundReflection.water : null;
             // TryGetPlane leaves a zero plane ("none": the camera's own view) when the water has none.
             Vector4 plane = Vector4.zero;

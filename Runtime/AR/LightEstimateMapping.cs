@@ -58,28 +58,8 @@ namespace SailingPlus.ARWater.AR
         public float colorTemperature;
     }
 
-    // AR Foundation's light estimate -> the scene's directional light and ambient probe. Pure functions; the
-    // ARLightEstimation component reads the frame's ARLightEstimationData, calls these and writes the results.
-    //
-    // How AR Foundation 6.0 means the values (its manual's camera components page, ARLightEstimationData and
-    // XRCameraFrame, the samples' HDR light estimation):
-    // - mainLightDirection points away from the light, the way the light shines: the light's forward.
-    // - averageMainLightBrightness (mainLightIntensityLumens / 2000, in [0, 1]) is the main light's intensity.
-    // - averageBrightness (ambient intensity mode) is the frame's mean pixel value in gamma space: linearised and taken
-    //   relative to photographic middle grey (18 %), the level a camera's auto-exposure aims at, so a normally exposed
-    //   room gives the multiplier itself and a room too dark for the camera less. Used only without a main light value.
-    // - mainLightColor, else colorCorrection. Light.color is a gamma-space colour in both colour spaces: URP 17.0.4 sets
-    //   GraphicsSettings.lightsUseLinearIntensity in a Linear project, so Unity lights with color.linear * intensity,
-    //   and a Gamma project shades in gamma space with color * intensity.
-    //   - mainLightColor is the main light's per-channel intensity (AR Foundation's ToString: "Main Light Channel
-    //     Intensity"; ARCore's Environmental HDR main light intensity, which ARCore's own HDR sample shader uses as
-    //     linear radiance and converts to sRGB only at the end): linear, and its brightness is the intensity's job,
-    //     so it is divided by its largest channel and gamma-encoded (MainLightColor).
-    //   - colorCorrection is in gamma space (ARCore: "Color correction values are reported in gamma color space",
-    //     green = 1): assigned as it is; its alpha (platform-specific) is dropped.
-    // - averageColorTemperature (Kelvin) goes to Light.colorTemperature with useColorTemperature on.
-    // - ambientSphericalHarmonics is already Unity's SphericalHarmonicsL2: it becomes RenderSettings.ambientProbe.
-    // Values that are not finite are ignored (the field keeps its last value).
+    // AR Foundation's light estimate -> the scene's light and ambient probe, pure; what each AR Foundation 6.0 value means
+    // and why (gamma-space Light.color, URP 17.0.4 lightsUseLinearIntensity): Tools~/DESIGN.md ("LightEstimateMapping").
     internal static class LightEstimateMapping
     {
         // Linear reflectance of photographic middle grey.
@@ -89,21 +69,19 @@ namespace SailingPlus.ARWater.AR
         public const float MinimumColorTemperature = 1000f;
         public const float MaximumColorTemperature = 20000f;
 
-        // The fields of `data` that have a usable value, merged into `target` (fields absent this frame keep their
-        // last value, so a light estimate that skips a frame does not make the light jump back). Returns the fields
-        // this frame provided.
+        // Fields absent this frame keep their last value, so a skipped estimate never makes the light jump back.
         public static LightEstimateFields Merge(ref LightEstimate target, ARLightEstimationData data, float intensityMultiplier)
         {
             var provided = LightEstimateFields.None;
 
             float? main = data.averageMainLightBrightness;
             float? ambient = data.averageBrightness;
-            if (main.HasValue && IsFinite(main.Value))
+            if (main.HasValue && Finite.Is(main.Value))
             {
                 target.intensity = IntensityFromMainLight(main.Value, intensityMultiplier);
                 provided |= LightEstimateFields.Intensity;
             }
-            else if (ambient.HasValue && IsFinite(ambient.Value))
+            else if (ambient.HasValue && Finite.Is(ambient.Value))
             {
                 target.intensity = IntensityFromBrightness(ambient.Value, intensityMultiplier);
                 provided |= LightEstimateFields.Intensity;
@@ -123,7 +101,7 @@ namespace SailingPlus.ARWater.AR
             }
 
             float? kelvin = data.averageColorTemperature;
-            if (kelvin.HasValue && IsFinite(kelvin.Value))
+            if (kelvin.HasValue && Finite.Is(kelvin.Value))
             {
                 target.colorTemperature = Mathf.Clamp(kelvin.Value, MinimumColorTemperature, MaximumColorTemperature);
                 provided |= LightEstimateFields.ColorTemperature;
@@ -155,16 +133,15 @@ namespace SailingPlus.ARWater.AR
         public static float IntensityFromBrightness(float averageBrightness, float multiplier)
             => ClampIntensity(Mathf.GammaToLinearSpace(Mathf.Clamp01(averageBrightness)) / MiddleGrey * multiplier);
 
-        static float ClampIntensity(float intensity) => IsFinite(intensity) ? Mathf.Clamp(intensity, 0f, MaximumIntensity) : 0f;
+        static float ClampIntensity(float intensity) => Finite.Is(intensity) ? Mathf.Clamp(intensity, 0f, MaximumIntensity) : 0f;
 
-        // The light's rotation for a direction it shines in: forward = the direction, up as close to world up as it
-        // can be (world forward when shining straight up or down). False for a zero or non-finite direction.
+        // Forward = the direction, up as near world up as it can be; false for a zero or non-finite direction.
         public static bool TryRotation(Vector3 direction, out Quaternion rotation)
         {
             rotation = Quaternion.identity;
-            if (!IsFinite(direction.x) || !IsFinite(direction.y) || !IsFinite(direction.z)) return false;
+            if (!Finite.Is(direction)) return false;
             float length = direction.magnitude;
-            if (!(length > 1e-6f) || !IsFinite(length)) return false;
+            if (!(length > 1e-6f) || !Finite.Is(length)) return false;
             Vector3 forward = direction / length;
             Vector3 up = Mathf.Abs(forward.y) > 0.999f ? Vector3.forward : Vector3.up;
             rotation = Quaternion.LookRotation(forward, up);
@@ -172,9 +149,7 @@ namespace SailingPlus.ARWater.AR
         }
 
         // Colour components clamped to >= 0, alpha 1; false when one is not finite.
-        // A linear per-channel light intensity (non-negative) as Light.color: divided by its largest channel (the hue
-        // only; the intensity comes from the main light's brightness), then gamma-encoded. The same in Linear and Gamma
-        // projects, since Light.color is gamma-space in both. All channels 0: black.
+        // The hue of a linear per-channel intensity, gamma-encoded: Light.color is gamma-space in Linear and Gamma projects.
         public static Color MainLightColor(Color linearIntensity)
         {
             float max = Mathf.Max(linearIntensity.r, Mathf.Max(linearIntensity.g, linearIntensity.b));
@@ -189,14 +164,12 @@ namespace SailingPlus.ARWater.AR
         public static bool TryColor(Color color, out Color result)
         {
             result = Color.white;
-            if (!IsFinite(color.r) || !IsFinite(color.g) || !IsFinite(color.b)) return false;
+            if (!Finite.Is(color.r) || !Finite.Is(color.g) || !Finite.Is(color.b)) return false;
             result = new Color(Mathf.Max(color.r, 0f), Mathf.Max(color.g, 0f), Mathf.Max(color.b, 0f), 1f);
             return true;
         }
 
-        // The share of the way to the target one step of dt covers under exponential smoothing with time constant
-        // smoothingTime: 1 - exp(-dt / smoothingTime). Frame-rate independent (two steps of dt / 2 cover what one of
-        // dt does). dt <= 0 or NaN: 0 (nothing moves); smoothingTime <= 0 or NaN: 1 (snap).
+        // 1 - exp(-dt / smoothingTime): frame-rate independent; dt <= 0: 0, smoothingTime <= 0: 1 (snap).
         public static float SmoothingFactor(float dt, float smoothingTime)
         {
             if (!(dt > 0f)) return 0f;
@@ -204,11 +177,10 @@ namespace SailingPlus.ARWater.AR
             return 1f - Mathf.Exp(-dt / smoothingTime);
         }
 
-        // One smoothing step from `current` towards `target` by t (SmoothingFactor). A field the target has and the
-        // current estimate not yet (the first estimate of it) is taken at once: there is nothing to smooth from.
+        // A field estimated for the first time is taken at once: there is nothing to smooth from.
         public static LightEstimate Step(LightEstimate current, LightEstimate target, float t)
         {
-            t = Mathf.Clamp01(IsFinite(t) ? t : 0f);
+            t = Mathf.Clamp01(Finite.Is(t) ? t : 0f);
             var next = current;
             next.fields = current.fields | target.fields;
             next.intensity = Blend(current, target, LightEstimateFields.Intensity, current.intensity, target.intensity, t);
@@ -239,8 +211,7 @@ namespace SailingPlus.ARWater.AR
             return f;
         }
 
-        // The light's settings under an estimate: each estimated field replaces the original's, the others stay the
-        // original's. With no field estimated this is the original, which is what disabling puts back.
+        // With no field estimated this is the original, which is what disabling puts back.
         public static LightSettings Apply(LightSettings original, LightEstimate estimate)
         {
             var s = original;
@@ -255,18 +226,16 @@ namespace SailingPlus.ARWater.AR
             return s;
         }
 
-        // ARCore's Environmental HDR mode (main light direction and intensity, ambient spherical harmonics): the
-        // estimate the sample and the setup checker's fix request, since it places the glint where the real light is.
+        // ARCore's Environmental HDR (what the sample and the setup fix request): it puts the glint where the real light is.
         public const LightEstimation EnvironmentalHdr = LightEstimation.MainLightDirection | LightEstimation.MainLightIntensity
             | LightEstimation.AmbientSphericalHarmonics;
 
-        static bool IsFinite(float v) => !float.IsNaN(v) && !float.IsInfinity(v);
 
         static bool IsFinite(SphericalHarmonicsL2 sh)
         {
             for (int rgb = 0; rgb < 3; rgb++)
                 for (int c = 0; c < 9; c++)
-                    if (!IsFinite(sh[rgb, c])) return false;
+                    if (!Finite.Is(sh[rgb, c])) return false;
             return true;
         }
     }

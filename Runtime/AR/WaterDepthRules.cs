@@ -109,22 +109,8 @@ namespace SailingPlus.ARWater.AR
         public bool msaa;
     }
 
-    // The depth tier's decision (ARWaterDepth), a pure function: tested headless.
-    //
-    // What AR Foundation 6.0 does (AROcclusionManager, ARCameraBackground, ARBackgroundRendererFeature 6.0.8; ARCore
-    // XR Plugin 6.0.7's ARCoreBackground.shader): with an AROcclusionManager on the AR camera (the ARCameraBackground
-    // takes the one on its own GameObject, in Awake; one assigned elsewhere never reaches it), the background material
-    // gets the environment depth texture and the keyword ARCORE_ENVIRONMENT_DEPTH_ENABLED (unless the occlusion
-    // preference is No Occlusion). Rendering before the opaques (ARCore's choice for Any, its default), the background
-    // pass draws the camera image with ZWrite On, ZTest Always and writes the real world's depth as the fragment's
-    // depth, into the camera's depth attachment (URP 17's render graph: SetRenderAttachmentDepth of
-    // activeDepthTexture). Virtual content, the transparent water included, is then depth-tested against the real
-    // world: occlusion. URP 17 (UniversalRendererRenderGraph.CalculateDepthCopySchedule) copies that attachment into
-    // _CameraDepthTexture after the opaques when the renderer's Depth Texture Mode is After Opaques, so the water,
-    // drawn after, reads the real surface behind it; After Transparents copies after the water, Force Prepass (or a
-    // prepass forced by MSAA on OpenGL ES, by depth priming) renders the texture from the virtual objects alone.
-    // Rendering after the opaques, the background pass needs the depth texture as input (ConfigureInput(Depth)), so
-    // URP copies before it and the texture has no real-world depth. Only a phone can confirm the result.
+    // The depth tier's decision (ARWaterDepth), pure; how AR Foundation 6.0.8 / ARCore 6.0.7 / URP 17.0.4 get the real world's
+    // depth into the depth buffer and URP's depth texture: Tools~/DESIGN.md ("WaterDepthRules").
     internal static class WaterDepthRules
     {
         public static WaterDepthProblems Check(WaterDepthInputs s)
@@ -133,9 +119,7 @@ namespace SailingPlus.ARWater.AR
             if (!s.hasOcclusionManager) problems |= WaterDepthProblems.NoOcclusionManager;
             else if (s.occlusionManagerElsewhere) problems |= WaterDepthProblems.OcclusionManagerElsewhere;
             else if (!s.occlusionManagerEnabled) problems |= WaterDepthProblems.OcclusionManagerDisabled;
-            // Support before the request: AR Foundation forwards the request only to a subsystem that supports depth and
-            // reads it back from the subsystem (AROcclusionManager.requestedEnvironmentDepthMode, 6.0.8), so a phone
-            // without depth, or one that does not know yet, reads Disabled whatever the project requests.
+            // A phone without (known) depth reads Disabled whatever is requested (AROcclusionManager.requestedEnvironmentDepthMode, 6.0.8).
             else if (s.sessionState == ARSessionState.Unsupported || s.support == Supported.Unsupported) problems |= WaterDepthProblems.Unsupported;
             else if (s.support != Supported.Supported) problems |= WaterDepthProblems.SupportUnknown;
             else if (s.requestedMode == EnvironmentDepthMode.Disabled) problems |= WaterDepthProblems.NotRequested;
@@ -156,10 +140,7 @@ namespace SailingPlus.ARWater.AR
             return problems;
         }
 
-        // The project's setup as a phone with depth would run it (the setup checker, in the Editor): the session
-        // tracks, the device supports and produces the requested depth, and the camera background draws in the mode
-        // its ARCameraManager requests (Any: before the opaques, ARCore's choice). Check then finds only the setup's
-        // problems, never the device's.
+        // The setup as a phone with depth would run it (the setup checker): only the setup's problems, never the device's.
         public static WaterDepthInputs OnAPhoneWithDepth(WaterDepthInputs setup, CameraBackgroundRenderingMode requestedRenderMode)
         {
             setup.sessionState = ARSessionState.SessionTracking;
@@ -171,12 +152,7 @@ namespace SailingPlus.ARWater.AR
             return setup;
         }
 
-        // Whether the renderer's features make URP 17 render a depth(-normals) prepass, whose depth texture has only the
-        // virtual objects: an active Screen Space Ambient Occlusion does (UniversalRendererRenderGraph.RequireDepthPrepass:
-        // its default Depth Normals source requests normals, and its Depth source before the opaques requests depth
-        // there; only After Opaque with the Depth source would not, settings URP keeps internal, so any active SSAO
-        // counts). Other custom features that request normals (ConfigureInput(Normal)), or depth before the opaques,
-        // do the same and are not recognised. A plain loop over the list: no allocation.
+        // A depth prepass holds only virtual objects; any active SSAO forces one (URP 17.0.4 UniversalRendererRenderGraph.RequireDepthPrepass).
         public static bool PrepassFeature(List<ScriptableRendererFeature> features)
         {
             if (features == null) return false;
@@ -195,16 +171,14 @@ namespace SailingPlus.ARWater.AR
             return EnvironmentDepthLevel.DepthTexture;
         }
 
-        // Whether to warn (a setup to fix) or only inform (the device, the session starting) about these problems.
-        // The texture problems only matter, and are only warned about, where there is depth at all.
+        // Texture problems matter only where there is depth at all.
         public static bool IsWarning(WaterDepthProblems problems)
         {
             if ((problems & WaterDepthProblems.NoDepth & ~WaterDepthProblems.Informational) != 0) return true;
             return Level(problems) == EnvironmentDepthLevel.DepthBuffer;
         }
 
-        // The problems worth telling, the first missing piece in order: the occlusion manager and the device's depth;
-        // then the camera background that writes it; then the depth texture's setup, which cannot matter without depth.
+        // The first missing piece, in order: occlusion manager and device depth, camera background, depth texture setup.
         public static WaterDepthProblems Relevant(WaterDepthProblems problems)
         {
             const WaterDepthProblems occlusion = WaterDepthProblems.NoDepth & ~WaterDepthProblems.NoCameraBackground;
@@ -253,15 +227,10 @@ namespace SailingPlus.ARWater.AR
         }
     }
 
-    // When ARWaterDepth tells its state: once per change of the relevant problems (WaterDepthRules.Relevant), and not
-    // while the session is still starting with transient problems only (support not known yet, depth not produced yet,
-    // no camera frame yet), which every phone shows for its first frames. So a phone without depth tells one line,
-    // "no depth", not "not known yet" first; one with depth tells that its depth is in use. A transient problem that
-    // lasts FramesBeforeJudging frames of tracking is told as it is. A plain value: no allocation.
+    // Tells once per change, not while the session starts with transient problems only (Tools~/DESIGN.md); no allocation.
     internal struct WaterDepthReporting
     {
-        // Frames of SessionTracking before a transient problem counts (ARCore reports depth support once its session
-        // runs, and the first depth image a few frames later).
+        // ARCore reports depth support once its session runs, and the first depth image a few frames later.
         public const int FramesBeforeJudging = 30;
 
         int _trackingFrames;

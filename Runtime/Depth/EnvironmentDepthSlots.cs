@@ -2,9 +2,7 @@ using System;
 
 namespace SailingPlus.ARWater
 {
-    // EnvironmentDepth's bookkeeping over plain references, so it runs headless (the stand-in cannot make a Camera):
-    // a fixed number of (owner, camera, level) slots, one per owner. `isAlive` tells whether an owner still counts
-    // (Unity's null check in EnvironmentDepth); a dead owner's slot reads as empty and is reused.
+    // EnvironmentDepth's fixed (owner, camera, level) slots over plain references, so it runs headless; dead owners' are reused.
     internal sealed class EnvironmentDepthSlots<TOwner, TCamera> where TOwner : class where TCamera : class
     {
         readonly TOwner[] _owners;

@@ -19,9 +19,7 @@ namespace SailingPlus.ARWater
         Refraction = 1 << 2,
     }
 
-    // Who needs the camera-feed copy, so ARCameraFeed copies only when something reads it, at the smallest size its
-    // readers need. The readers report while cameras render (frame N); the copy of frame N + 1 (onBeforeRender, before
-    // any camera) decides from that. Pure rules plus one frame's record; no AR Foundation dependency.
+    // Who reads the camera-feed copy: readers report while frame N renders, frame N + 1's copy decides from that.
     internal static class CameraFeedDemand
     {
         // A reader missing for this many frames stops the copy (a camera skipped for a frame does not).
@@ -40,8 +38,7 @@ namespace SailingPlus.ARWater
             s_ReflectionScale = 0f;
         }
 
-        // The last frame any reader reported, what read it then, and the largest reflection scale the background plane
-        // was drawn at (0 when only other readers).
+        // The last frame any reader reported, what read it, and the background plane's largest reflection scale (0: none).
         public static int lastFrame => s_Frame;
         public static CameraFeedReaders lastReaders => s_Readers;
         public static float lastReflectionScale => s_ReflectionScale;
@@ -60,8 +57,7 @@ namespace SailingPlus.ARWater
             if ((readers & CameraFeedReaders.BackgroundPlane) != 0 && reflectionScale > s_ReflectionScale) s_ReflectionScale = reflectionScale;
         }
 
-        // What the water itself reads for a camera: the analytic tier's reflection, and refraction where URP's opaque
-        // texture is off (whether or not a copy exists yet: the copy is made because this asks for it).
+        // The analytic reflection, and refraction without URP's opaque texture (whether or not a copy exists yet).
         public static CameraFeedReaders WaterReaders(ReflectionMode reflection, bool refraction, bool opaqueTextureAvailable)
         {
             var readers = CameraFeedReaders.None;
@@ -70,8 +66,7 @@ namespace SailingPlus.ARWater
             return readers;
         }
 
-        // Copy on `frame` when a reader reported within GraceFrames, or the copier was enabled that recently (nobody
-        // had a chance to report yet).
+        // Copies while a reader reported, or the copier was enabled, within GraceFrames.
         public static bool IsNeeded(int frame, int lastReaderFrame, int enabledFrame)
             => Within(frame, lastReaderFrame) || Within(frame, enabledFrame);
 
@@ -81,9 +76,7 @@ namespace SailingPlus.ARWater
 
         static bool Within(int frame, int since) => since != int.MinValue && frame - since >= 0 && frame - since <= GraceFrames;
 
-        // The copy's scale per axis: the configured one where the water samples it across its pixels (analytic reflection,
-        // feed refraction) or nobody said; for the background plane alone, no more than the reflection texture it is
-        // seen through.
+        // The configured scale, or for the background plane alone no more than the reflection texture it is seen through.
         public static float Scale(float configuredScale, CameraFeedReaders readers, float reflectionScale)
         {
             if ((readers & (CameraFeedReaders.AnalyticReflection | CameraFeedReaders.Refraction)) != 0) return configuredScale;

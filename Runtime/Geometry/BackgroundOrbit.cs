@@ -3,33 +3,22 @@ using UnityEngine;
 
 namespace SailingPlus.ARWater
 {
-    // The background plane of the paper's AR reflections (section 3.2.1, Figures 11 and 12): a quad showing
-    // the camera image that moves on a circle around the water, turned only by the camera's yaw, so that it
-    // always faces the camera but never sinks into the water or bobs up and down with the camera's height.
-    //
-    // Degenerate input never gives NaN: a zero/NaN waterUp is taken as world up (Vector3.up), a NaN centre as
-    // the origin, a NaN/negative radius as 0, a NaN height as 0 (a negative one lowers the plane's centre under
-    // the water's), a NaN or zero rotation as facing world forward projected on the water, a NaN pose as
-    // Pose.identity.
+    // The paper's background plane on its orbit (section 3.2.1); degenerate input never gives NaN (Tools~/DESIGN.md).
     internal static class BackgroundOrbit
     {
-        // Below this horizontal length of the camera's forward (cos of the pitch) the camera counts as looking
-        // straight down or up, and its up vector gives the yaw: within about 0.06 degrees of vertical.
+        // Within about 0.06 degrees of vertical the camera's up gives the yaw.
         const float VerticalEpsilon = 1e-3F;
 
-        // From here (0.9 degrees from vertical) down to VerticalEpsilon the yaw turns smoothly from the forward's
-        // direction to the up vector's, so a rolled camera passing the vertical never makes the plane jump.
+        // The yaw blends from the forward's to the up's down to VerticalEpsilon, so a rolled camera never makes the plane jump.
         const float BlendBelow = 0.0157F;
 
         // Size never goes below this, so a transform never gets a zero (singular) scale.
         const float SmallestSize = 1e-3F;
 
-        // PlaneSize never goes above this, world units: a camera whose far plane lies kilometres away and that
-        // looks almost along the plane would otherwise ask for a plane kilometres wide.
+        // A far plane kilometres away, seen along the plane, would otherwise ask for a plane kilometres wide.
         public const float MaximumSize = 1000F;
 
-        // max(requested, diagonal / 2): the circle must not cut through the water (Figure 11).
-        // Sizes are taken by absolute value; NaN counts as 0. The result is finite and >= 0.
+        // The circle must not cut through the water (Figure 11); NaN counts as 0.
         public static float Radius(float requested, Vector2 waterSize)
         {
             float w = Mathf.Abs(Finite.Or(waterSize.x, 0F)), h = Mathf.Abs(Finite.Or(waterSize.y, 0F));
@@ -38,10 +27,7 @@ namespace SailingPlus.ARWater
             return Finite.Is(r) ? Mathf.Max(r, 0F) : 0F;
         }
 
-        // Yaw-only direction from the camera's rotation (falls back to the camera's up when looking straight down).
-        // The camera's forward projected on the water plane, normalised: pitch and roll don't change it. Within
-        // VerticalEpsilon of straight down the camera's up gives it (the top of the screen points "ahead"),
-        // straight up its down. Always a unit vector perpendicular to waterUp.
+        // The camera's forward projected on the water; near vertical, its up (straight up: its down). A unit vector.
         public static Vector3 YawForward(Quaternion cameraRotation, Vector3 waterUp)
         {
             Vector3 up = SafeUp(waterUp);
@@ -74,9 +60,7 @@ namespace SailingPlus.ARWater
             return AnyPerpendicular(up);
         }
 
-        // Pose of the plane: centre = waterCentre + yawForward * radius + waterUp * height,
-        // rotation = LookRotation(yawForward, waterUp) (a Unity Quad then faces the camera).
-        // The Quad's visible side is its local -z, here -yawForward: towards the water and the camera.
+        // A Unity Quad shows its local -z: here towards the water and the camera.
         public static Pose PlanePose(Vector3 waterCentre, Vector3 waterUp, float radius, float height, Quaternion cameraRotation)
         {
             Vector3 up = SafeUp(waterUp);
@@ -89,21 +73,7 @@ namespace SailingPlus.ARWater
             return new Pose(position, Quaternion.LookRotation(forward, up));
         }
 
-        // Width/height that cover what a camera sees of the plane: the bounding box, about the plane's centre, of
-        // the section of the camera's view volume with the plane's vertical plane. The pose is not touched (centre
-        // on the orbit, fixed height, yaw only), so the size must carry the camera's pitch: a mirrored camera
-        // looking up sees the plane high and wide at its top corners, where a size from the perpendicular
-        // distance alone left black patches in _ReflectionTex.
-        // The view volume is the frustum of `projection` (Camera.projectionMatrix, OpenGL convention, off-centre
-        // allowed) through `viewerWorldToCamera`, from its near to its far plane; its section is the convex
-        // polygon where the frustum's 12 edges cross the plane. For the planar tier pass the reflection camera's
-        // view (PlanarReflectionMath.ReflectedWorldToCamera of the main camera's) and the main camera's projection
-        // (the oblique one only moves the near plane). Rays parallel to the plane or running away from it never
-        // reach it, and those close to parallel reach it far away: the far plane bounds what the camera can see,
-        // and MaximumSize bounds a far plane at any distance.
-        // Bad input never gives NaN: non-finite matrices, ones Unity cannot invert, or a view that does not reach
-        // the plane give the minimum; minimumSize NaN/< 0 counts as 0. Both sizes are finite and within
-        // [max(minimumSize, 0.001), MaximumSize].
+        // The bounding box of the camera's view volume cut by the plane, so a pitched mirrored camera sees no black corners.
         public static Vector2 PlaneSize(Pose planePose, Matrix4x4 viewerWorldToCamera, Matrix4x4 projection, float minimumSize)
         {
             Pose pose = SafePose(planePose);
@@ -137,11 +107,7 @@ namespace SailingPlus.ARWater
             return new Vector2(Cover(2F * halfWidth, minimum), Cover(2F * halfHeight, minimum));
         }
 
-        // PlaneSize as BackgroundPlane sizes its quad for a camera: seen by the planar tier's reflection camera, i.e.
-        // the camera's view mirrored about the water (PlanarReflectionMath.ReflectedWorldToCamera), with the camera's
-        // own projection (Camera.projectionMatrix; the oblique one only moves the near plane). A zero waterPlane
-        // (no water plane) takes the camera's own view. PlanarReflection gives the analytic tier the same size, so
-        // both tiers map the camera image onto the same rectangle.
+        // As seen by the planar tier's reflection camera; the analytic tier gets the same, so both map the image alike.
         public static Vector2 ReflectedPlaneSize(Pose planePose, Matrix4x4 cameraWorldToCamera, Matrix4x4 projection, Vector4 waterPlane, float minimumSize)
         {
             bool hasWater = waterPlane.x != 0F || waterPlane.y != 0F || waterPlane.z != 0F;
@@ -149,14 +115,7 @@ namespace SailingPlus.ARWater
             return PlaneSize(planePose, viewer, projection, minimumSize);
         }
 
-        // The UV layout of the background quad (QuadMesh.Vertical, a Unity Quad: uv (0,0) at local (-0.5, -0.5),
-        // u along local +x, v along local +y) posed at planePose and scaled by planeSize, as two world-space
-        // covectors: uv = (dot(p, u.xyz) + u.w, dot(p, v.xyz) + v.w) for a point p on the plane. Seen from the
-        // camera (the Quad's -z side) u runs left to right and v bottom to top, so the camera image stands upright
-        // on it, unmirrored. The analytic tier looks the camera image up with it where its ray meets the plane.
-        // Never NaN: a NaN pose is Pose.identity, a NaN size or one below 0.001 in magnitude counts as 0.001 (a
-        // negative size mirrors that axis, as a negative scale mirrors the quad; an infinite one maps every point
-        // to 0.5 on that axis).
+        // The quad's UV layout as two world covectors: the camera image upright and unmirrored from the camera; never NaN.
         public static void PlaneUVMapping(Pose planePose, Vector2 planeSize, out Vector4 u, out Vector4 v)
         {
             Pose pose = SafePose(planePose);
@@ -164,8 +123,7 @@ namespace SailingPlus.ARWater
             v = UVAxis(pose.position, pose.rotation * Vector3.up, planeSize.y);
         }
 
-        // The analytic tier's plane: (n, d) with n = -yawForward, through the plane's centre.
-        // n points towards the camera (the side the Quad shows), as the water's _BackgroundPlane expects.
+        // n = -yawForward points towards the camera, as the water's _BackgroundPlane expects.
         public static Vector4 AnalyticPlane(Pose planePose)
         {
             Pose pose = SafePose(planePose);
@@ -187,8 +145,7 @@ namespace SailingPlus.ARWater
             return flat.normalized;
         }
 
-        // 0.5 at the centre, 0 and 1 half a size to either side along the axis; a centre so far out that the
-        // offset overflows falls back to the origin, so the covector stays finite.
+        // An overflowing offset falls back to the origin, so the covector stays finite.
         static Vector4 UVAxis(Vector3 centre, Vector3 axis, float size)
         {
             float s = float.IsNaN(size) ? SmallestSize : size;
@@ -204,8 +161,7 @@ namespace SailingPlus.ARWater
             return Mathf.Clamp(size, minimum, MaximumSize);
         }
 
-        // The frustum's corners in world space, corner i at NDC ((i & 1) ? 1 : -1, (i & 2) ? 1 : -1, (i & 4) ? far : near).
-        // False for non-finite or singular matrices and for a projection that maps a corner to infinity.
+        // Corner i at NDC ((i & 1) ? 1 : -1, (i & 2) ? 1 : -1, (i & 4) ? far : near); false for singular matrices.
         static bool TryFrustumCorners(Matrix4x4 worldToCamera, Matrix4x4 projection, Span<Vector3> corners)
         {
             if (!Finite.Is(worldToCamera) || !Finite.Is(projection)) return false;

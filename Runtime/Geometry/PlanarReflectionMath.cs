@@ -3,16 +3,10 @@ using UnityEngine;
 
 namespace SailingPlus.ARWater
 {
-    // The planar-reflection math of the paper (section 3.2.1): the mirror matrix of the water plane (eq. 1)
-    // and the oblique near plane that clips everything under the water (eq. 2, after Lengyel).
-    //
-    // Conventions (Unity's): column vectors (M * v); a plane is Vector4(a, b, c, d) for ax + by + cz + d = 0
-    // with a unit normal (a, b, c); camera space is Unity's worldToCameraMatrix space (OpenGL style, the view
-    // looks down -z); projection matrices map to clip z in [-w, w] (NDC z = -1 at the near plane).
+    // The paper's mirror matrix (eq. 1) and oblique near plane (eq. 2); conventions and derivations: Tools~/DESIGN.md.
     internal static class PlanarReflectionMath
     {
-        // Plane ax+by+cz+d=0 as Vector4(a,b,c,d) with a unit normal; false for a zero/NaN normal or point
-        // (then plane = Vector4.zero, which every other function here treats as "no plane").
+        // Plane (a, b, c, d) with a unit normal; false, and Vector4.zero ("no plane"), for a zero or NaN normal or point.
         public static bool TryMakePlane(Vector3 point, Vector3 normal, out Vector4 plane)
         {
             if (Finite.Is(point) && Finite.TryNormalize(normal, out Vector3 n))
@@ -28,18 +22,15 @@ namespace SailingPlus.ARWater
             return false;
         }
 
-        // Positive on the side the normal points to. A plane from TryMakePlane gives world units.
-        // NaN in, NaN out: decisions go through IsAbovePlane, which answers false for NaN.
+        // Positive on the normal's side; NaN in, NaN out (decisions go through IsAbovePlane).
         public static float SignedDistance(Vector4 plane, Vector3 point)
             => plane.x * point.x + plane.y * point.y + plane.z * point.z + plane.w;
 
-        // True when point lies more than epsilon (world units) on the normal's side of the plane; false for
-        // NaN. The reflection is only valid for a camera above the water: on or below it, skip the pass.
+        // The reflection is valid only for a camera above the water; false for NaN.
         public static bool IsAbovePlane(Vector4 plane, Vector3 point, float epsilon)
             => SignedDistance(plane, point) > Finite.Or(epsilon, 0F);
 
-        // True when normal points up (world +y, Unity's up and the AR session's) within toleranceDegrees.
-        // A downward normal is not horizontal water: it would mirror the scene upside down. False for NaN/zero.
+        // A downward normal would mirror the scene upside down; false for NaN or zero.
         public static bool IsHorizontal(Vector3 normal, float toleranceDegrees)
         {
             if (!Finite.TryNormalize(normal, out Vector3 n)) return false;
@@ -48,12 +39,7 @@ namespace SailingPlus.ARWater
             return n.y >= Mathf.Cos(tolerance * Mathf.Deg2Rad) - 1e-6F;
         }
 
-        // Paper eq. 1: the affine reflection about ax+by+cz+d=0,
-        //   | 1-2a^2  -2ab    -2ac    -2ad |
-        //   | -2ab    1-2b^2  -2bc    -2bd |
-        //   | -2ac    -2bc    1-2c^2  -2cd |
-        //   |  0       0       0       1   |
-        // The plane is normalised first (the formula needs a unit normal); a zero/NaN plane gives identity.
+        // Paper eq. 1 on the normalised plane; a zero or NaN plane gives identity.
         public static Matrix4x4 ReflectionMatrix(Vector4 plane)
         {
             if (!Finite.Is(plane)) return Matrix4x4.identity;
@@ -71,21 +57,11 @@ namespace SailingPlus.ARWater
         // The mirror image of point in the plane (what ReflectionMatrix does to it).
         public static Vector3 ReflectPoint(Vector4 plane, Vector3 point) => ReflectionMatrix(plane).MultiplyPoint3x4(point);
 
-        // The reflection camera's view: the main camera's worldToCameraMatrix applied to the mirrored world.
-        // The mirror flips handedness (its determinant has the opposite sign of worldToCamera's), so triangles
-        // wind the other way: the caller renders it with inverted culling.
+        // The mirror flips handedness: the caller renders with inverted culling.
         public static Matrix4x4 ReflectedWorldToCamera(Matrix4x4 worldToCamera, Vector4 plane)
             => worldToCamera * ReflectionMatrix(plane);
 
-        // World plane to camera space (Unity view space, -z forward), moved by clipOffset along its normal.
-        // worldToCamera is the reflection camera's (ReflectedWorldToCamera) and normal the water's up: the
-        // result's normal points to the side that is kept (the world above the water, as the reflection camera
-        // sees it), and for a main camera above the water the camera (origin) lies on its negative side,
-        // w = -(camera height + clipOffset) < 0, which is what the oblique projection needs (IsObliqueClipUsable).
-        // clipOffset > 0 lifts the clip plane a little so the water's own edge doesn't z-fight (Unity's
-        // MirrorReflection and BoatAttack scripts do the same). worldToCamera must be rigid (rotation,
-        // translation, optionally the mirror), as Unity's camera matrices are: the normal goes through
-        // MultiplyVector. Zero/NaN normal, NaN point or matrix: Vector4.zero ("no plane").
+        // Camera-space plane lifted by clipOffset (against z-fighting at the water's edge); Vector4.zero for bad input.
         public static Vector4 CameraSpacePlane(Matrix4x4 worldToCamera, Vector3 point, Vector3 normal, float clipOffset)
         {
             if (!Finite.Is(point) || !Finite.Is(worldToCamera) || !Finite.TryNormalize(normal, out Vector3 n))
@@ -98,11 +74,7 @@ namespace SailingPlus.ARWater
             return Finite.Is(w) ? new Vector4(cameraNormal.x, cameraNormal.y, cameraNormal.z, w) : Vector4.zero;
         }
 
-        // True when ObliqueProjection can use this camera-space plane as the near plane: finite, a non-zero
-        // normal, and the camera (the origin) on its negative side by more than MinimumClipDistance
-        // (w < -MinimumClipDistance for a unit normal). Otherwise keep the ordinary projection and skip or
-        // fall back: the main camera is on or below the water. A positive clipOffset keeps this true for a
-        // camera on the water, so callers decide "on or below" with IsAbovePlane on the world plane.
+        // The camera (origin) must lie on the plane's negative side by more than MinimumClipDistance.
         public static bool IsObliqueClipUsable(Vector4 clipPlaneCameraSpace)
         {
             Vector4 c = clipPlaneCameraSpace;
@@ -114,27 +86,8 @@ namespace SailingPlus.ARWater
         // A near plane closer to the camera than this (world units) leaves no depth precision worth having.
         public const float MinimumClipDistance = 1e-5F;
 
-        // Paper eq. 2 (Lengyel, "Oblique View Frustum Depth Projection and Clipping", 2005): replaces the
-        // near plane of projection by the camera-space plane c, leaving rows 0, 1 and 3 (so x, y and w, the
-        // frustum's sides) unchanged:
-        //   q  = M^-1 * (sgn(c.x), sgn(c.y), 1, 1)      the frustum corner opposite the plane (camera space)
-        //   c' = c * (2 / dot(c, q))
-        //   M.row2 = c' - M.row3
-        // Points on c then land on NDC z = -1, points on its positive side inside the frustum get
-        // z in (-1, 1], points on its negative side z < -1 (clipped).
-        // Unity does not document how the native Camera.CalculateObliqueMatrix(clipPlane) computes its result
-        // (only that the camera-space plane becomes the near plane). This is Lengyel's formula as Unity's
-        // Standard Assets MirrorReflection script wrote it in C# (projection.inverse * (sgn, sgn, 1, 1), then
-        // row 2 = c' - row 3) before scripts switched to the native call, with the same camera-space plane.
-        // For the frustum-shaped matrices Unity and AR Foundation produce (row 3 = (0, 0, -1, 0)), q reduces
-        // to Lengyel's closed form
-        //   q = ((sgn(c.x) + m02) / m00, (sgn(c.y) + m12) / m11, -1, (1 + m22) / m23),
-        // which the tests check this against. sgn(0) = 1 here; for those matrices the choice cannot change
-        // the result, since q.x (q.y) only meets c.x (c.y) in dot(c, q). That the native function returns the
-        // same matrix (to float rounding: this solves for q in double) can only be confirmed in Unity.
-        // Requires IsObliqueClipUsable(c): with the camera on the plane's positive side the formula still
-        // returns a matrix (as Unity's does) but it keeps the wrong side. A zero/NaN plane, a singular or
-        // NaN projection, or a plane that misses the frustum entirely (dot(c, q) = 0) returns projection unchanged.
+        // Paper eq. 2 (Lengyel 2005, as Unity's Standard Assets MirrorReflection wrote it); equality with
+        // Camera.CalculateObliqueMatrix is checked only in Unity. Bad input returns projection unchanged.
         public static Matrix4x4 ObliqueProjection(Matrix4x4 projection, Vector4 clipPlaneCameraSpace)
         {
             Vector4 c = clipPlaneCameraSpace;

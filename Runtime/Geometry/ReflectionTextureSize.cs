@@ -9,9 +9,7 @@ namespace SailingPlus.ARWater
         // Half the width and half the height: the paper's "quarter of the resolution".
         public const float DefaultScale = 0.5F;
 
-        // Each axis: round(size * scale) (halves up), clamped to [1, camera size], so never 0 and never above
-        // the camera. scale above 1 counts as 1; NaN, infinite, zero or negative scale as DefaultScale;
-        // a camera size <= 0 (not yet known) as 1, giving (1, 1) at worst.
+        // round(size * scale) per axis in [1, camera size]; a bad scale counts as DefaultScale, an unknown camera size as 1.
         public static Vector2Int Compute(int cameraPixelWidth, int cameraPixelHeight, float scale)
         {
             float s = Finite.Is(scale) && scale > 0F ? Mathf.Min(scale, 1F) : DefaultScale;

@@ -6,11 +6,7 @@ namespace SailingPlus.ARWater
     // The part of a camera's view a convex quad covers (the water, for a reflection rendered only where it is seen).
     internal static class ScreenBounds
     {
-        // The viewport rectangle (x right, y up, [0, 1] as Camera.rect) of the quad c0..c3 seen through viewProjection
-        // (Camera.projectionMatrix * worldToCameraMatrix, OpenGL clip space), grown by margin (viewport units, e.g. the
-        // reflection's distortion offset) and clamped to the view. The quad is clipped to the view volume first, so a
-        // water reaching behind the camera has finite bounds. False, with Rect.zero, when none of it is in view or the
-        // input is not finite.
+        // The quad's viewport rectangle (as Camera.rect), clipped to the view volume first so it stays finite, grown by margin.
         public static bool TryCompute(Matrix4x4 viewProjection, Vector3 c0, Vector3 c1, Vector3 c2, Vector3 c3, float margin, out Rect viewport)
         {
             viewport = Rect.zero;
@@ -44,8 +40,8 @@ namespace SailingPlus.ARWater
                 yMin = Math.Min(yMin, y); yMax = Math.Max(yMax, y);
             }
             float m = float.IsNaN(margin) ? 0f : Math.Max(0f, margin);
-            xMin = Clamp01(xMin - m); yMin = Clamp01(yMin - m);
-            xMax = Clamp01(xMax + m); yMax = Clamp01(yMax + m);
+            xMin = Mathf.Clamp01(xMin - m); yMin = Mathf.Clamp01(yMin - m);
+            xMax = Mathf.Clamp01(xMax + m); yMax = Mathf.Clamp01(yMax + m);
             if (!(xMax > xMin) || !(yMax > yMin)) return false;
             viewport = Rect.MinMaxRect(xMin, yMin, xMax, yMax);
             return true;
@@ -54,12 +50,10 @@ namespace SailingPlus.ARWater
         // The viewport rectangle in the pixels of a width x height target, rounded outwards to whole pixels.
         public static Rect ToPixels(Rect viewport, int width, int height)
         {
-            float xMin = Mathf.Floor(Clamp01(viewport.xMin) * width), yMin = Mathf.Floor(Clamp01(viewport.yMin) * height);
-            float xMax = Mathf.Ceil(Clamp01(viewport.xMax) * width), yMax = Mathf.Ceil(Clamp01(viewport.yMax) * height);
+            float xMin = Mathf.Floor(Mathf.Clamp01(viewport.xMin) * width), yMin = Mathf.Floor(Mathf.Clamp01(viewport.yMin) * height);
+            float xMax = Mathf.Ceil(Mathf.Clamp01(viewport.xMax) * width), yMax = Mathf.Ceil(Mathf.Clamp01(viewport.yMax) * height);
             return Rect.MinMaxRect(xMin, yMin, Math.Max(xMin, xMax), Math.Max(yMin, yMax));
         }
-
-        static float Clamp01(float v) => v < 0f ? 0f : v > 1f ? 1f : v;
 
         // Signed distance to a clip plane of OpenGL clip space: x >= -w, x <= w, y >= -w, y <= w, z >= -w, z <= w.
         static float Distance(Vector4 p, int plane)

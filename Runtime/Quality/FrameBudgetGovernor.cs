@@ -2,9 +2,7 @@ using System;
 
 namespace SailingPlus.ARWater
 {
-    // The governor without the engine: a window of the current tier's frame costs (a ring buffer allocated once) and
-    // the state, stepped once per frame through GovernorRules. WaterQualityGovernor feeds it; tests and Tools~/bench
-    // feed it scripted traces. Step never allocates.
+    // The governor without the engine (WaterQualityGovernor, tests and Tools~/bench feed it); Step never allocates.
     internal sealed class FrameBudgetGovernor
     {
         readonly float[] _window;
@@ -65,9 +63,7 @@ namespace SailingPlus.ARWater
             _started = true;
         }
 
-        // One frame: `costMs` (GovernorRules.FrameCostMs) and the tier the water has now. A tier that is neither what
-        // the governor last chose nor unchanged since is the user's new choice: the governor starts over from it.
-        // Returns what changed; state.tier is the tier to use.
+        // A tier the governor did not choose is the user's new choice: it starts over from it.
         public GovernorAction Step(float costMs, WaterQuality currentTier)
         {
             if (!_started || GovernorRules.Clamp(currentTier) != _state.tier) Reset(currentTier);

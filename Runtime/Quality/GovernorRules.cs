@@ -79,8 +79,7 @@ namespace SailingPlus.ARWater
         public static WaterQuality Clamp(WaterQuality tier)
             => tier < WaterQuality.Low ? WaterQuality.Low : tier > WaterQuality.High ? WaterQuality.High : tier;
 
-        // Out-of-range or non-finite settings replaced by the defaults' (budget) or clamped (the rest); the
-        // problem, if any, for a one-time message.
+        // Bad settings take the default budget or are clamped; the problem, if any, for a one-time message.
         public static GovernorSettings Sanitize(GovernorSettings s, out string problem)
         {
             GovernorSettings d = GovernorSettings.Default;
@@ -101,10 +100,8 @@ namespace SailingPlus.ARWater
         static float Finite(float v, float fallback, float min, float max)
             => float.IsNaN(v) || float.IsInfinity(v) ? fallback : Math.Max(min, Math.Min(max, v));
 
-        // One frame's cost in ms. With FrameTimingManager's figures: the busiest of the main thread (less its wait for
-        // present), the render thread and the GPU; the pipelined frame keeps the budget while each does, and unlike the
-        // frame interval this shows headroom under the camera's 30 fps cap. Without them: the frame interval
-        // (unscaledDeltaTime), which shows overload but, capped, never headroom. NaN for nothing usable.
+        // The busiest of main thread, render thread and GPU (FrameTimingManager) shows headroom under the 30 fps cap; the frame
+        // interval shows only overload. NaN for nothing usable.
         public static float FrameCostMs(bool hasTimings, double mainThreadMs, double presentWaitMs, double renderThreadMs,
             double gpuMs, float unscaledDeltaTime)
         {
@@ -119,8 +116,7 @@ namespace SailingPlus.ARWater
 
         static bool Usable(double ms) => ms > 0.0 && !double.IsInfinity(ms);
 
-        // The median of the first count values, sorted into scratch (at least count long): no allocation.
-        // NaN when count is 0.
+        // NaN when count is 0; no allocation.
         public static float Median(float[] values, int count, float[] scratch)
         {
             if (count <= 0) return float.NaN;
@@ -148,8 +144,7 @@ namespace SailingPlus.ARWater
             return s.upHoldFrames << failures;
         }
 
-        // The decision after a frame: `median` over `windowCount` frames of the current tier; `ceiling` the tier the user
-        // chose (never exceeded).
+        // The decision after a frame, never above ceiling (the tier the user chose).
         public static GovernorAction Decide(GovernorSettings s, GovernorState state, WaterQuality ceiling, float median, int windowCount)
         {
             if (windowCount < s.windowFrames || float.IsNaN(median)) return GovernorAction.Hold;

@@ -41,7 +41,7 @@ namespace SailingPlus.ARWater
         public float backgroundMinimumSize
         {
             get => _backgroundMinimumSize;
-            set => _backgroundMinimumSize = WaterValidation.IsFinite(value) ? Mathf.Max(0f, value) : DefaultBackgroundMinimumSize;
+            set => _backgroundMinimumSize = Finite.Is(value) ? Mathf.Max(0f, value) : DefaultBackgroundMinimumSize;
         }
 
         /// <summary>
@@ -133,8 +133,7 @@ namespace SailingPlus.ARWater
             if (_water == null || !_water.isReady) return;
             CameraType type = camera.cameraType;
             if (type == CameraType.SceneView && !_reflectInSceneView) return;
-            // URP renders our camera with RenderSingleCamera, which raises no beginCameraRendering; the check
-            // keeps a user's or another package's render of it (or of another water's camera) from recursing.
+            // RenderSingleCamera raises no beginCameraRendering; this keeps another render of a reflection camera from recursing.
             bool isReflection = IsReflectionCamera(camera);
             bool drawsWater = LayerRules.Contains(camera.cullingMask, _water.layer);
             if (!ReflectionRules.IsCandidate(type, isReflection, drawsWater)) return;
@@ -142,7 +141,7 @@ namespace SailingPlus.ARWater
             // The camera's own matrices: on a phone they carry this frame's AR pose and the off-centre AR projection.
             Matrix4x4 view = camera.worldToCameraMatrix;
             Matrix4x4 projection = camera.projectionMatrix;
-            bool matricesValid = WaterValidation.IsFinite(view) && WaterValidation.IsFinite(projection);
+            bool matricesValid = Finite.Is(view) && Finite.Is(projection);
 
             bool hasPlane = _water.TryGetPlaneVector(out Vector4 plane);
             Material material = _water.runtimeMaterial;
@@ -151,10 +150,7 @@ namespace SailingPlus.ARWater
             {
                 float radius = BackgroundOrbit.Radius(_backgroundRadius, _water.worldSize);
                 background = BackgroundOrbit.PlanePose(_water.center, _water.up, radius, _backgroundHeight, ReflectionRules.CameraRotation(view));
-                // The analytic tier's plane and the camera image's layout on it: the rectangle BackgroundPlane's quad
-                // covers for this camera, so both tiers reflect the same picture. Harmless under the other tiers
-                // (the shader only reads them there). Without a water plane TryGetPlane left it zero: the camera's own view.
-                // On this water's material, not global: each water has its own plane, and this camera renders next.
+                // The analytic tier's plane and image layout, as the BackgroundPlane's quad; per material, as each water has its own.
                 Vector2 backgroundSize = BackgroundOrbit.ReflectedPlaneSize(background, view, projection, plane, _backgroundMinimumSize);
                 BackgroundOrbit.PlaneUVMapping(background, backgroundSize, out Vector4 u, out Vector4 v);
                 material.SetVector(ShaderIDs.BackgroundPlane, BackgroundOrbit.AnalyticPlane(background));
@@ -173,8 +169,7 @@ namespace SailingPlus.ARWater
                 _water.GetCorners(out Vector3 c0, out Vector3 c1, out Vector3 c2, out Vector3 c3);
                 Matrix4x4 viewProjection = projection * view;
                 inView = ReflectionRules.IsInView(viewProjection, c0, c1, c2, c3);
-                // The water looks the reflection up at its screen UV offset by up to the distortion: all it can read.
-                // No bounds (a sliver the clipper drops) leaves Rect.zero, which renders the whole texture.
+                // The water reads its screen UV offset by up to the distortion; no bounds (Rect.zero) renders the whole texture.
                 if (inView) ScreenBounds.TryCompute(viewProjection, c0, c1, c2, c3, Mathf.Abs(material.GetFloat(ShaderIDs.ReflectionDistortion)), out bounds);
             }
 
@@ -232,18 +227,15 @@ namespace SailingPlus.ARWater
 
         static void Render(ScriptableRenderContext context, Camera mirror)
         {
-            // The mirror flips the winding of every triangle; fog is computed from the oblique projection's
-            // depth, which is wrong after the near plane moved to the water. Both are restored as they were.
+            // Mirrored winding, and fog from the oblique depth would be wrong: both are restored afterwards.
             bool invertCulling = GL.invertCulling;
             bool fog = RenderSettings.fog;
             GL.invertCulling = !invertCulling;
             RenderSettings.fog = false;
             try
             {
-                // Obsolete in URP 17 in favour of RenderPipeline.SubmitRenderRequest, but that one cannot be
-                // used here: called from inside beginCameraRendering it fails with "Recursive rendering is not
-                // supported in SRP" (Unity-Technologies/BoatAttack issue #206). RenderSingleCamera renders into
-                // the same context, before the camera, and reads our UniversalAdditionalCameraData (Game camera).
+                // Obsolete in URP 17, but SubmitRenderRequest inside beginCameraRendering fails with "Recursive rendering is not
+                // supported in SRP" (Unity-Technologies/BoatAttack issue #206); this renders before the camera, in its context.
 #pragma warning disable CS0618
                 UniversalRenderPipeline.RenderSingleCamera(context, mirror);
 #pragma warning restore CS0618

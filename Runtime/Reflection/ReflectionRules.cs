@@ -39,15 +39,13 @@ namespace SailingPlus.ARWater
             bool matricesValid, float cameraHeightAboveWater, bool waterInView)
         {
             if (!IsCandidate(type, isReflectionCamera, drawsWaterLayer)) return ReflectionDecision.Ignore;
-            if (!matricesValid || !WaterValidation.IsFinite(cameraHeightAboveWater)) return ReflectionDecision.SkipInvalidMatrices;
+            if (!matricesValid || !Finite.Is(cameraHeightAboveWater)) return ReflectionDecision.SkipInvalidMatrices;
             if (cameraHeightAboveWater <= MinimumHeight) return ReflectionDecision.SkipBelowWater;
             if (!waterInView) return ReflectionDecision.SkipOutOfView;
             return ReflectionDecision.Render;
         }
 
-        // The value PlanarReflection's matrix warning reports for a decision, or -1 to leave the report as it is:
-        // 1 when the matrices failed; 0 (no message) when the camera that failed renders again, so its next failure
-        // logs once more. Another camera rendering fine does not re-arm it, or one bad camera would log every frame.
+        // Re-armed only when the failed camera renders again, or one bad camera would log every frame.
         public static int MatrixReportValue(ReflectionDecision decision, bool isFailedCamera)
         {
             if (decision == ReflectionDecision.SkipInvalidMatrices) return 1;

@@ -13,14 +13,12 @@ namespace SailingPlus.ARWater
 
     internal static class ReflectionSetup
     {
-        // Mirrors the source camera's own matrices (the AR pose and off-centre AR projection of this frame)
-        // about the water plane and makes the water the near plane (paper eq. 1 and 2).
-        // False, with nothing usable in view, when any input or result is not finite.
+        // The camera's own (AR) matrices mirrored about the water, the water as near plane (paper eq. 1, 2); false if not finite.
         public static bool TryCompute(Matrix4x4 worldToCamera, Matrix4x4 projection, Vector3 waterPoint, Vector3 waterNormal,
             float clipOffset, out ReflectionView view)
         {
             view = default;
-            if (!WaterValidation.IsFinite(worldToCamera) || !WaterValidation.IsFinite(projection) || !WaterValidation.IsFinite(clipOffset))
+            if (!Finite.Is(worldToCamera) || !Finite.Is(projection) || !Finite.Is(clipOffset))
                 return false;
             if (!PlanarReflectionMath.TryMakePlane(waterPoint, waterNormal, out Vector4 plane))
                 return false;
@@ -40,8 +38,8 @@ namespace SailingPlus.ARWater
             Vector3 forward = mirror.MultiplyVector(-(Vector3)cameraToWorld.GetColumn(2));
             Vector3 up = mirror.MultiplyVector((Vector3)cameraToWorld.GetColumn(1));
 
-            if (!WaterValidation.IsFinite(reflectedView) || !WaterValidation.IsFinite(oblique) || !WaterValidation.IsFinite(position)
-                || !WaterValidation.IsFinite(forward) || !WaterValidation.IsFinite(up) || forward.sqrMagnitude < 1e-12f)
+            if (!Finite.Is(reflectedView) || !Finite.Is(oblique) || !Finite.Is(position)
+                || !Finite.Is(forward) || !Finite.Is(up) || forward.sqrMagnitude < 1e-12f)
                 return false;
 
             view.worldToCamera = reflectedView;

@@ -15,8 +15,8 @@ namespace SailingPlus.ARWater
         // The texture scale the tier allows: the user's scale, capped, and never more than full size.
         public static float EffectiveScale(float requested, float tierMaximum)
         {
-            if (!WaterValidation.IsFinite(requested) || requested <= 0f) return 0f;
-            float cap = WaterValidation.IsFinite(tierMaximum) ? tierMaximum : 1f;
+            if (!Finite.Is(requested) || requested <= 0f) return 0f;
+            float cap = Finite.Is(tierMaximum) ? tierMaximum : 1f;
             if (cap > 1f) cap = 1f;
             return requested < cap ? requested : cap;
         }

@@ -3,24 +3,17 @@ using UnityEngine;
 
 namespace SailingPlus.ARWater
 {
-    // The part of the reflection a water samples, rendered alone: its screen bounds (ScreenBounds) cut out of the
-    // full reflection texture, in a texture of just that size, with a projection cropped to it, so each texel lies
-    // where it would in the full texture and the water finds it with one remap of its screen UV. A smaller target
-    // rather than Camera.rect: URP renders an offscreen camera with a partial viewport into an intermediate texture
-    // and blits it (UniversalRenderer.RequiresIntermediateColorTexture, URP 17.0.4), a second pass for the same pixels.
+    // Renders only the water's part of the reflection, into a texture of that size, not Camera.rect (which URP blits through
+    // an intermediate texture: URP 17.0.4 UniversalRenderer.RequiresIntermediateColorTexture).
     internal static class ReflectionViewport
     {
-        // The texture's size snaps up to 1/GridCells of the full texture per axis, so it changes (and the texture is
-        // created again) only when the bounds cross a step, not with every small move of the phone.
+        // Snapped so the texture is created again only when the bounds cross a step.
         public const int GridCells = 16;
 
         // One texel more on each side: the water's bilinear lookup at its bounds reads the texel beyond.
         public const int Padding = 1;
 
-        // The rectangle of the full fullSize texture to render, in its texels (y up, as Camera.pixelRect), for the
-        // water's bounds (viewport units, from ScreenBounds.TryCompute). current: the size of the texture rendered
-        // last for this camera (zero for none); it is kept while the bounds fit in it and it is at most one step
-        // larger than they need, so a texture is not created again for a step back and forth.
+        // The full texture's texels to render (y up) for the water's bounds; kept while they fit, so a step back and forth creates nothing.
         public static RectInt Choose(Rect bounds, Vector2Int fullSize, Vector2Int current)
         {
             int width = Math.Max(fullSize.x, 1), height = Math.Max(fullSize.y, 1);
@@ -47,9 +40,7 @@ namespace SailingPlus.ARWater
             start = Math.Min(lo, full - size);
         }
 
-        // The projection that maps `pixels` of the fullSize texture onto the whole clip space (x and y only: depth,
-        // and with it the oblique near plane, are those of `projection`): rendered into a texture of pixels' size, each
-        // texel shows what the full projection shows there.
+        // Crops x and y only: depth, and the oblique near plane with it, stay the projection's.
         public static Matrix4x4 Crop(Matrix4x4 projection, RectInt pixels, Vector2Int fullSize)
         {
             UVTransform(pixels, fullSize, out float sx, out float sy, out float ox, out float oy);
@@ -62,8 +53,7 @@ namespace SailingPlus.ARWater
             return crop * projection;
         }
 
-        // The remap from the water's screen UV (of the full texture) to the UV of the texture holding `pixels`:
-        // uv' = uv * scale + offset, as _ReflectionUVTransform (xy: scale, zw: offset) gives it to the shader.
+        // _ReflectionUVTransform: uv' = uv * xy + zw.
         public static Vector4 UVTransform(RectInt pixels, Vector2Int fullSize)
         {
             UVTransform(pixels, fullSize, out float sx, out float sy, out float ox, out float oy);

@@ -1,14 +1,7 @@
-using UnityEngine.Rendering.Universal;
-
 namespace SailingPlus.ARWater
 {
     internal static class RefractionRules
     {
-        // What URP does for a camera: its own override, or the pipeline asset's "Opaque Texture" when it has
-        // no UniversalAdditionalCameraData (Scene view) or says "Use Pipeline Settings".
-        public static bool OpaqueTextureAvailable(bool hasCameraData, CameraOverrideOption cameraOption, bool pipelineSupportsOpaqueTexture)
-            => CameraOverride.Resolve(hasCameraData, cameraOption, pipelineSupportsOpaqueTexture);
-
         // The opaque texture holds the camera image and the boats and caustics under the water, so it wins;
         // the camera-feed copy is the fallback; with neither, refraction would sample nothing and is off.
         public static RefractionSource Choose(bool refractionWanted, bool opaqueTextureAvailable, bool cameraFeedAvailable)

@@ -37,17 +37,8 @@ namespace SailingPlus.ARWater
         }
     }
 
-    // The damped 2D wave equation on the ripple grid, explicit leapfrog (Tools~/DESIGN.md, "Ripples"): the one source
-    // of truth of the discrete equations. Shaders/WaterRipples.shader (ShaderLibrary/RipplesStep.hlsl) computes the same
-    // per cell on the GPU; the headless tests compare the two on lavapipe and run this reference for the stability checks.
-    //
-    // Per cell, with v- = h - h_prev and L the 5-point Laplacian (edge cells mirror themselves: the edges reflect):
-    //   h_next = h + ((1 - a/2) v- + kx (hL + hR - 2h) + kz (hD + hU - 2h)) / (1 + a/2)
-    // The damping term is centred ((v+ + v-) / 2), so the discrete energy
-    //   E = sum (h_next - h)^2 + kx sum_x-edges dh_next dh + kz sum_z-edges dh_next dh
-    // never grows: it falls by sum a/2 (v+ + v-)^2 per step and stays constant with a = 0. It is positive, and the
-    // scheme stable, while kx + kz <= 1 (c dt sqrt(1/dx^2 + 1/dz^2) <= 1; for square cells c dt / dx <= 1/sqrt 2);
-    // Coefficients clamps the wave speed to MaximumCourant of that.
+    // The damped 2D wave equation, explicit leapfrog: the reference the GPU's RipplesStep.hlsl matches (parity tests on
+    // lavapipe); the scheme and its stability bound: Tools~/DESIGN.md ("RippleSimulation").
     internal static class RippleSimulation
     {
         // kx + kz is kept at or below this (the limit is 1; the margin covers half-float storage rounding).
@@ -60,16 +51,13 @@ namespace SailingPlus.ARWater
         public const int MinimumResolution = 8;
         public const int MaximumResolution = 1024;
 
-        // Cells across each axis of a water of this world size at this cell size (at least MinimumResolution, at most
-        // MaximumResolution: the cells then grow). Non-finite or non-positive input: the smallest grid.
+        // Cells per axis, within [MinimumResolution, MaximumResolution] (past that the cells grow); bad input: the smallest grid.
         public static Vector2Int Resolution(Vector2 worldSize, float cellSize)
         {
             return new Vector2Int(Cells(worldSize.x, cellSize), Cells(worldSize.y, cellSize));
         }
 
-        // Whether a water resized to `wanted` cells needs a new grid: only past a quarter more or less along an axis, so a
-        // pinch does not rebuild (and clear) the textures every frame; meanwhile the cells stretch with the water and
-        // the coefficients follow them (the stability clamp included).
+        // Rebuilds only past a quarter more or less per axis, so a pinch does not clear the textures every frame.
         public static bool NeedsNewGrid(Vector2Int current, Vector2Int wanted)
         {
             if (current.x <= 0 || current.y <= 0) return true;
@@ -93,8 +81,7 @@ namespace SailingPlus.ARWater
             return (float)(Math.Sqrt(MaximumCourant) / (stepLength * inverse));
         }
 
-        // The step's coefficients, clamped to stability: the wave speed to MaximumWaveSpeed, the damping to >= 0, the edge
-        // loss to [0, MaximumEdgeLoss]. Non-finite input counts as 0.
+        // Clamped to stability (wave speed, damping >= 0, edge loss in [0, MaximumEdgeLoss]); non-finite input counts as 0.
         public static RippleCoefficients Coefficients(float waveSpeed, float dampingRate, float edgeLoss, float stepLength, Vector2 cell)
         {
             float speed = Mathf.Clamp(Finite.Or(waveSpeed, 0f), 0f, MaximumWaveSpeed(stepLength, cell));
@@ -108,8 +95,7 @@ namespace SailingPlus.ARWater
 
         static float Square(float x) => x * x;
 
-        // One cell's next height (ARWaterRippleStep in RipplesStep.hlsl, operation for operation): h and previous this
-        // cell's height now and a step ago; left, right, down, up its neighbours now; a its damping.
+        // One cell's next height, operation for operation as ARWaterRippleStep (RipplesStep.hlsl).
         public static float Step(float h, float previous, float left, float right, float down, float up, float kx, float kz, float a)
         {
             float laplacian = kx * (left + right - 2f * h) + kz * (down + up - 2f * h);
@@ -119,8 +105,7 @@ namespace SailingPlus.ARWater
         // Whether a cell lies on the grid's outer ring (ARWaterRippleIsEdge).
         public static bool IsEdge(int x, int y, int width, int height) => x <= 0 || y <= 0 || x >= width - 1 || y >= height - 1;
 
-        // A source's weight at a cell (ARWaterRippleSourceWeight): a smooth bump, 1 at its centre, 0 from `radius` cells
-        // out (cos^2 falloff: no kink for the Laplacian to ring on). centre and radius in cells.
+        // A cos^2 bump (no kink for the Laplacian to ring on), as ARWaterRippleSourceWeight; centre and radius in cells.
         public static float SourceWeight(float cellX, float cellY, float centreX, float centreY, float radius)
         {
             float dx = cellX - centreX, dy = cellY - centreY;
@@ -132,8 +117,7 @@ namespace SailingPlus.ARWater
         // The slope of the heights (per cell of each axis; the shader scales it to world units): central differences.
         public static Vector2 Gradient(float left, float right, float down, float up) => new Vector2(0.5f * (right - left), 0.5f * (up - down));
 
-        // One whole step of the grid (the GPU's Step pass): current and previous in, next out (width * height, row y at
-        // y * width). Edge cells use their own height for the missing neighbour (mirror edges) and edgeDamping.
+        // The GPU's Step pass; edge cells mirror their own height (reflecting edges) and take edgeDamping.
         public static void Step(float[] current, float[] previous, float[] next, int width, int height, in RippleCoefficients k)
         {
             for (int y = 0; y < height; y++)
@@ -152,8 +136,7 @@ namespace SailingPlus.ARWater
             }
         }
 
-        // A source added to the grid (the GPU's Sources pass): its bump times amount, to the height now and a step ago
-        // alike, so it displaces the surface without giving it a velocity (a drop's ring starts at rest).
+        // Added to now and a step ago alike: it displaces the surface without a velocity (a drop's ring starts at rest).
         public static void AddSource(float[] current, float[] previous, int width, int height, Vector4 source)
         {
             for (int y = 0; y < height; y++)
@@ -167,8 +150,7 @@ namespace SailingPlus.ARWater
             }
         }
 
-        // The discrete energy that a step without damping conserves (see the class comment), of the state before
-        // (current) and after (next) a step. The stability tests watch it.
+        // The energy an undamped step conserves (Tools~/DESIGN.md), for the stability tests.
         public static double Energy(float[] current, float[] next, int width, int height, in RippleCoefficients k)
         {
             double kinetic = 0.0, potential = 0.0;
@@ -186,10 +168,7 @@ namespace SailingPlus.ARWater
             return kinetic + potential;
         }
 
-        // How many fixed steps are due by `time` (seconds since the simulation started) at `rate` steps per second, given
-        // `done` so far: whole steps, the same count whatever the frame rate (a frame-rate independent surface). A step a
-        // few microseconds short still counts (the clock sums frame times in double). At most maximumSteps at once: after
-        // a long hitch the surface skips the backlog instead of stalling the frame (skipped: how many it drops).
+        // Whole fixed steps due by time, the same at any frame rate; after a long hitch the backlog is skipped.
         public static int DueSteps(double time, double rate, long done, int maximumSteps, out long skipped)
         {
             skipped = 0;

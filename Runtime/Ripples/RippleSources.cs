@@ -13,9 +13,7 @@ namespace SailingPlus.ARWater
             return Finite.Is(d) && d <= teleportDistance ? d : 0f;
         }
 
-        // The cell under a world point of a water (centre, unit right/forward/up axes, world size) whose grid has this
-        // resolution: cell centres lie at uv * resolution - 0.5, the water's UV being (0, 0) at its -X -Z corner. False
-        // when the point is farther than `reach` from the water's plane or its patch of `radius` misses the water.
+        // Cell centres at uv * resolution - 0.5; false beyond reach of the plane or when the patch misses the water.
         public static bool TryCell(Vector3 point, Vector3 centre, Vector3 right, Vector3 forward, Vector3 up, Vector2 worldSize,
             Vector2Int resolution, float reach, float radius, out Vector2 cell)
         {

@@ -15,8 +15,7 @@ namespace SailingPlus.ARWater
 
     internal static class QuadMesh
     {
-        // Unity derives the bitangent as cross(normal, tangent.xyz) * tangent.w; w = -1 makes it point along +v,
-        // as on Unity's built-in Quad.
+        // tangent.w = -1: the bitangent points along +v, as on Unity's built-in Quad.
         // Horizontal quad in the local XZ plane, centred, facing +Y; uv (0,0) at (-x/2, -z/2), u along +X, v along +Z.
         public static QuadMeshData Horizontal(Vector2 size)
         {

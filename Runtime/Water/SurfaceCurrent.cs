@@ -2,10 +2,7 @@ using UnityEngine;
 
 namespace SailingPlus.ARWater
 {
-    // The current the water's ripples drift with (Flow.hlsl): the normal map is sampled at
-    // (uv - flow * progress) * tiling, uv in metres, progress advancing _FlowSpeed cycles a second, so its pattern moves
-    // at flow * _FlowSpeed metres a second, flow = the flow map's decoded RG times _FlowStrength (the UV jump between
-    // cycles is hidden by the blend and is no drift). In the water's local axes: x along mesh u, y along mesh v (z).
+    // The drift of the ripples' pattern as Flow.hlsl moves it: flow * _FlowStrength * _FlowSpeed metres a second.
     internal static class SurfaceCurrent
     {
         public static Vector2 FromFlowSample(Color flowSample, float flowStrength, float flowSpeed)

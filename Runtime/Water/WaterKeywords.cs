@@ -29,10 +29,7 @@ namespace SailingPlus.ARWater
             this.caustics = caustics;
         }
 
-        // The refraction keywords follow the source chosen for the camera: no source, no refraction. The depth tier
-        // follows the camera's environment depth: only where URP's depth texture holds it (EnvironmentDepthLevel).
-        // The leak test follows URP's depth texture (it holds the virtual objects in front of the water); the water's
-        // caustics light what refraction shows, so they follow it too.
+        // Refraction follows the camera's source, the depth tier and leak test URP's depth texture, the caustics the refraction.
         public static WaterKeywords For(WaterEffects effects, RefractionSource source, EnvironmentDepthLevel environmentDepth = EnvironmentDepthLevel.None,
             bool depthTexture = false, CausticsTarget causticsTarget = CausticsTarget.Water)
         {

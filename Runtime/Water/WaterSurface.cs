@@ -318,7 +318,7 @@ namespace SailingPlus.ARWater
 
             bool hasData = _cameraData.TryGet(camera, out UniversalAdditionalCameraData data);
             UniversalRenderPipelineAsset pipeline = UniversalRenderPipeline.asset;
-            bool opaque = RefractionRules.OpaqueTextureAvailable(hasData,
+            bool opaque = CameraOverride.Resolve(hasData,
                 hasData ? data.requiresColorOption : CameraOverrideOption.UsePipelineSettings,
                 pipeline != null && pipeline.supportsCameraOpaqueTexture);
             RefractionSource source = RefractionRules.Choose(_effects.refraction, opaque, CameraFeedTexture.isAvailable);

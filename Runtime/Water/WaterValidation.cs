@@ -36,15 +36,7 @@ namespace SailingPlus.ARWater
         // A water tilted more than this from world up is "not horizontal" (caustics assume a level ground).
         public const float HorizontalToleranceDegrees = 3f;
 
-        public static bool IsFinite(float value) => Finite.Is(value);
-
-        public static bool IsFinite(Vector3 v) => Finite.Is(v);
-
-        public static bool IsFinite(Vector4 v) => Finite.Is(v);
-
-        public static bool IsFinite(Matrix4x4 m) => Finite.Is(m);
-
-        public static bool IsValidSize(Vector2 size) => IsFinite(size.x) && IsFinite(size.y) && size.x > 0f && size.y > 0f;
+        public static bool IsValidSize(Vector2 size) => Finite.Is(size.x) && Finite.Is(size.y) && size.x > 0f && size.y > 0f;
 
         // A missing PlanarReflection is a problem only where the water would render the planar tier: the toggle
         // asks for Planar and the quality tier allows it (WaterEffects.TierReflection).
@@ -60,8 +52,8 @@ namespace SailingPlus.ARWater
                 if (!hasNormalMap) problems |= WaterProblems.MissingNormalMap;
             }
             if (!IsValidSize(size)) problems |= WaterProblems.ZeroSize;
-            float upLength = IsFinite(up) ? up.magnitude : 0f;
-            if (!IsFinite(position) || upLength < 1e-6f) problems |= WaterProblems.InvalidTransform;
+            float upLength = Finite.Is(up) ? up.magnitude : 0f;
+            if (!Finite.Is(position) || upLength < 1e-6f) problems |= WaterProblems.InvalidTransform;
             else if (!PlanarReflectionMath.IsHorizontal(up, HorizontalToleranceDegrees)) problems |= WaterProblems.NotHorizontal;
             if (!universalPipeline) problems |= WaterProblems.PipelineNotUniversal;
             if (!hasPlanarReflection && WaterEffects.TierReflection(quality, reflection) == ReflectionMode.Planar)

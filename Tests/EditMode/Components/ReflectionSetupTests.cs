@@ -92,9 +92,9 @@ namespace SailingPlus.ARWater.Tests
         public void SuccessfulResultsAreFinite()
         {
             ReflectionSetup.TryCompute(View(s_CameraPosition, s_CameraRotation), s_OffCentre, Vector3.zero, Vector3.up, 0.02f, out ReflectionView view);
-            Assert.That(WaterValidation.IsFinite(view.worldToCamera), Is.True);
-            Assert.That(WaterValidation.IsFinite(view.projection), Is.True);
-            Assert.That(WaterValidation.IsFinite(view.position), Is.True);
+            Assert.That(Finite.Is(view.worldToCamera), Is.True);
+            Assert.That(Finite.Is(view.projection), Is.True);
+            Assert.That(Finite.Is(view.position), Is.True);
         }
     }
 }

@@ -14,7 +14,7 @@ namespace SailingPlus.ARWater.Tests
         [TestCase(true, CameraOverrideOption.Off, true, false)]
         public void OpaqueTextureFollowsTheCameraOverrideElseThePipeline(bool hasData, CameraOverrideOption option, bool pipeline, bool expected)
         {
-            Assert.That(RefractionRules.OpaqueTextureAvailable(hasData, option, pipeline), Is.EqualTo(expected));
+            Assert.That(CameraOverride.Resolve(hasData, option, pipeline), Is.EqualTo(expected));
         }
 
         [Test]

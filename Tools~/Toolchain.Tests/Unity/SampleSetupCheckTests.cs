@@ -89,7 +89,7 @@ namespace SailingPlus.ARWater.Tools.Tests.Unity
             inputs.mainRendererHasARBackground = pipeline.Has(inputs.mainRendererIndex, Feature("UnityEngine.XR.ARFoundation.ARBackgroundRendererFeature"));
             var opaqueOption = cameraData != null ? (UnityEngine.Rendering.Universal.CameraOverrideOption)cameraData["m_RequiresOpaqueTextureOption"].Int
                 : UnityEngine.Rendering.Universal.CameraOverrideOption.UsePipelineSettings;
-            inputs.mainCameraOpaqueTexture = RefractionRules.OpaqueTextureAvailable(cameraData != null, opaqueOption, pipeline.OpaqueTexture);
+            inputs.mainCameraOpaqueTexture = CameraOverride.Resolve(cameraData != null, opaqueOption, pipeline.OpaqueTexture);
             var depthTextureOption = cameraData != null ? (UnityEngine.Rendering.Universal.CameraOverrideOption)cameraData["m_RequiresDepthTextureOption"].Int
                 : UnityEngine.Rendering.Universal.CameraOverrideOption.UsePipelineSettings;
             inputs.mainCameraDepthTexture = CameraOverride.Resolve(cameraData != null, depthTextureOption, pipeline.DepthTexture);
