@@ -76,7 +76,7 @@ namespace SailingPlus.ARWater
         WaterSurface _water;
         Camera _camera;
         UniversalAdditionalCameraData _cameraData;
-        readonly ReflectionTargets _targets = new ReflectionTargets();
+        readonly ReflectionTexturePool _texturePool = new ReflectionTexturePool();
         GraphicsFormat _format;
         bool _formatDirty = true;
         bool _rendererDirty = true;
@@ -115,7 +115,7 @@ namespace SailingPlus.ARWater
                     _water.runtimeMaterial.SetVector(ShaderIDs.ReflectionUVTransform, ReflectionViewport.Whole);
                 }
             }
-            _targets.ReleaseAll();
+            _texturePool.ReleaseAll();
             ReleaseCamera();
             _matrixReport.Reset();
             _matrixFailedCamera = null;
@@ -203,8 +203,8 @@ namespace SailingPlus.ARWater
             if (LayerRules.IsLayer(_backgroundLayer)) CameraFeedDemand.Report(Time.frameCount, CameraFeedReaders.BackgroundPlane, scale);
             UpdateFormat();
             // Only the part of the full texture the water reads is rendered, into a texture of that size.
-            RectInt part = ReflectionViewport.Choose(bounds, size, _targets.SizeFor(camera));
-            RenderTexture target = _targets.Acquire(camera, part.size, _format, Time.frameCount);
+            RectInt part = ReflectionViewport.Choose(bounds, size, _texturePool.SizeFor(camera));
+            RenderTexture target = _texturePool.Acquire(camera, part.size, _format, Time.frameCount);
 
             Camera mirror = EnsureCamera();
             UpdateRenderer();

@@ -5,7 +5,7 @@ namespace SailingPlus.ARWater
 {
     // One reflection texture per source camera (the Game view and the Scene view differ in size and would
     // otherwise recreate a shared texture every frame). A few slots, reused least-recently-used.
-    sealed class ReflectionTargets
+    sealed class ReflectionTexturePool
     {
         const int k_Slots = 4;
         const int k_DepthBits = 16;
