@@ -243,7 +243,7 @@ namespace SailingPlus.ARWater.Tools.Tests.Unity
             return "{x: " + parts[0] + ", y: " + parts[1] + "}";
         }
 
-        // WaterQuality.High, ReflectionMode.Planar, CausticsTarget.Water: the enums of Runtime/Water/WaterQuality.cs, compiled in.
+        // WaterQuality.High, ReflectionMode.Planar, CausticsTarget.Water: the package's enums, compiled in.
         static string EnumValue(string init)
         {
             string[] parts = init.Split('.');
