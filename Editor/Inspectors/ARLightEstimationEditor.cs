@@ -31,7 +31,7 @@ namespace SailingPlus.ARWater.Editor
             if ((problems & LightEstimationProblems.NotRequested) != 0 && manager != null && GUILayout.Button(SetupFixes.Label(SetupFix.RequestLightEstimation)))
             {
                 Undo.RecordObject(manager, "Request light estimation");
-                manager.requestedLightEstimation = LightEstimateMapping.EnvironmentalHdr;
+                manager.requestedLightEstimation = EstimatedLight.EnvironmentalHdr;
                 EditorUtility.SetDirty(manager);
             }
 

@@ -67,7 +67,7 @@ namespace SailingPlus.ARWater.Editor
                     if (context.lightEstimationCameraManager != null)
                     {
                         Undo.RecordObject(context.lightEstimationCameraManager, "Request light estimation");
-                        context.lightEstimationCameraManager.requestedLightEstimation = LightEstimateMapping.EnvironmentalHdr;
+                        context.lightEstimationCameraManager.requestedLightEstimation = EstimatedLight.EnvironmentalHdr;
                         EditorUtility.SetDirty(context.lightEstimationCameraManager);
                     }
                     break;

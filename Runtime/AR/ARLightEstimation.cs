@@ -91,7 +91,7 @@ namespace SailingPlus.ARWater.AR
         void OnFrameReceived(ARCameraFrameEventArgs args)
         {
             _frames++;
-            _lastFrameFields = LightEstimateMapping.Merge(ref _target, args.lightEstimation, _intensityMultiplier);
+            _lastFrameFields = EstimatedLight.Merge(ref _target, args.lightEstimation, _intensityMultiplier);
         }
 
         void Update()
@@ -104,15 +104,15 @@ namespace SailingPlus.ARWater.AR
             if (_report.Changed((int)_problems))
                 _report.Report((int)_problems, LightEstimationRules.Describe(_problems, requested, current), this, LightEstimationRules.IsWarning(_problems));
 
-            _current = LightEstimateMapping.Step(_current, _target, LightEstimateMapping.SmoothingFactor(Time.deltaTime, _smoothingTime));
-            LightEstimateFields wanted = _current.fields & LightEstimateMapping.Enabled(_applyDirection, _applyIntensity, _applyColor, _applyAmbientProbe);
+            _current = EstimatedLight.Step(_current, _target, EstimatedLight.SmoothingFactor(Time.deltaTime, _smoothingTime));
+            LightEstimateFields wanted = _current.fields & EstimatedLight.Enabled(_applyDirection, _applyIntensity, _applyColor, _applyAmbientProbe);
 
             // A part switched off while running gets its authored value back.
             Release(_applied & ~wanted);
             if (hasLight)
             {
                 LightEstimateFields lightFields = wanted & ~LightEstimateFields.AmbientProbe;
-                Write(_light, LightEstimateMapping.Apply(_original, _current), lightFields);
+                Write(_light, EstimatedLight.Apply(_original, _current), lightFields);
                 _applied = (_applied & ~LightEstimateFields.AmbientProbe) | lightFields;
             }
             if ((wanted & LightEstimateFields.AmbientProbe) != 0) WriteProbe(_current.ambientProbe);

@@ -8,7 +8,7 @@ using UnityEngine.XR.ARFoundation;
 namespace SailingPlus.ARWater.Tests
 {
     // ARLightEstimation in a running player loop, without AR (no frames can be faked here): it says what is missing,
-    // once per change, and leaves the scene's light as authored. The mapping is tested in LightEstimateMappingTests;
+    // once per change, and leaves the scene's light as authored. The mapping is tested in EstimatedLightTests;
     // estimates reaching the light and put back on disable, on the emulated AR phone (Toolchain.Tests/Emulation).
     public class LightEstimationTests
     {

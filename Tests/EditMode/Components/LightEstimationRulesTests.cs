@@ -6,7 +6,7 @@ namespace SailingPlus.ARWater.Tests
 {
     public class LightEstimationRulesTests
     {
-        const LightEstimation Hdr = LightEstimateMapping.EnvironmentalHdr;
+        const LightEstimation Hdr = EstimatedLight.EnvironmentalHdr;
         const int Judged = LightEstimationRules.FramesBeforeJudgingSupport;
 
         static LightEstimationProblems Check(bool manager = true, LightEstimation requested = Hdr, LightEstimation current = Hdr,

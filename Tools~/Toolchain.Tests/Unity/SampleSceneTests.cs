@@ -140,7 +140,7 @@ namespace SailingPlus.ARWater.Tools.Tests.Unity
             // ARCore's Environmental HDR: main light direction and intensity, ambient spherical harmonics, as the
             // flags enum serializes (an int). The legacy m_LightEstimationMode must stay -1: ARCameraManager's
             // OnAfterDeserialize otherwise converts it and overwrites m_LightEstimation.
-            Assert.That(manager["m_LightEstimation"].Int, Is.EqualTo((int)SailingPlus.ARWater.AR.LightEstimateMapping.EnvironmentalHdr));
+            Assert.That(manager["m_LightEstimation"].Int, Is.EqualTo((int)SailingPlus.ARWater.AR.EstimatedLight.EnvironmentalHdr));
             Assert.That(manager["m_LightEstimation"].Int, Is.EqualTo(4 | 8 | 16));
             Assert.That(manager["m_LightEstimationMode"].Int, Is.EqualTo(-1));
 

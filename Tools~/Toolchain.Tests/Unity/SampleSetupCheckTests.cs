@@ -170,7 +170,7 @@ namespace SailingPlus.ARWater.Tools.Tests.Unity
             Assert.That(inputs.waterLayer, Is.EqualTo(4), "Unity's built-in Water layer");
             Assert.That(inputs.hasARSession && inputs.hasCameraBackground && inputs.hasCameraFeed, Is.True);
             Assert.That(inputs.hasDirectionalLight && inputs.hasLightEstimation && inputs.lightEstimationHasCameraManager, Is.True);
-            Assert.That(inputs.requestedLightEstimation, Is.EqualTo(SailingPlus.ARWater.AR.LightEstimateMapping.EnvironmentalHdr));
+            Assert.That(inputs.requestedLightEstimation, Is.EqualTo(SailingPlus.ARWater.AR.EstimatedLight.EnvironmentalHdr));
         }
 
         [Test]
@@ -195,7 +195,7 @@ namespace SailingPlus.ARWater.Tools.Tests.Unity
             Assert.That(issue.severity, Is.EqualTo(SetupSeverity.Info), "the BackgroundPlane takes the layer out while it runs");
 
             // And a camera manager that requests no light estimation: the checker's note, with its fix.
-            string request = "\n  m_LightEstimation: " + (int)SailingPlus.ARWater.AR.LightEstimateMapping.EnvironmentalHdr + "\n";
+            string request = "\n  m_LightEstimation: " + (int)SailingPlus.ARWater.AR.EstimatedLight.EnvironmentalHdr + "\n";
             Assert.That(text, Does.Contain(request));
             broken = UnityYamlFile.Parse(text.Replace(request, "\n  m_LightEstimation: 0\n"), "modified scene");
             issue = SetupRules.Evaluate(Gather(new SampleScene(broken), Pipeline.Load())).Single(i => i.check == SetupCheck.LightEstimationNotRequested);

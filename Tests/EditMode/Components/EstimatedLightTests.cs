@@ -7,7 +7,7 @@ using UnityEngine.XR.ARFoundation;
 
 namespace SailingPlus.ARWater.Tests
 {
-    public class LightEstimateMappingTests
+    public class EstimatedLightTests
     {
         static readonly LightSettings s_Authored = new LightSettings
         {
@@ -30,7 +30,7 @@ namespace SailingPlus.ARWater.Tests
         static LightEstimateFields MergeOne(ARLightEstimationData data, out LightEstimate target, float multiplier = 1f)
         {
             target = default;
-            return LightEstimateMapping.Merge(ref target, data, multiplier);
+            return EstimatedLight.Merge(ref target, data, multiplier);
         }
 
         static void AssertSame(LightSettings actual, LightSettings expected, string because)
@@ -47,7 +47,7 @@ namespace SailingPlus.ARWater.Tests
         {
             Assert.That(MergeOne(new ARLightEstimationData(), out LightEstimate target), Is.EqualTo(LightEstimateFields.None));
             Assert.That(target.fields, Is.EqualTo(LightEstimateFields.None));
-            AssertSame(LightEstimateMapping.Apply(s_Authored, target), s_Authored, "no estimate");
+            AssertSame(EstimatedLight.Apply(s_Authored, target), s_Authored, "no estimate");
         }
 
         // Which estimate fields are present -> which parts of the light are applied, and only those.
@@ -69,7 +69,7 @@ namespace SailingPlus.ARWater.Tests
         {
             Assert.That(MergeOne(data, out LightEstimate target), Is.EqualTo(field));
             Assert.That(target.fields, Is.EqualTo(field));
-            LightSettings applied = LightEstimateMapping.Apply(s_Authored, target);
+            LightSettings applied = EstimatedLight.Apply(s_Authored, target);
             Assert.That(Quaternion.Angle(applied.rotation, s_Authored.rotation) > 1e-3f, Is.EqualTo(field == LightEstimateFields.Direction), "rotation changed");
             Assert.That(applied.color != s_Authored.color, Is.EqualTo(field == LightEstimateFields.Color), "colour changed");
             Assert.That(applied.intensity != s_Authored.intensity, Is.EqualTo(field == LightEstimateFields.Intensity), "intensity changed");
@@ -115,17 +115,17 @@ namespace SailingPlus.ARWater.Tests
         public void TheFramesAverageBrightnessIsLinearisedAndTakenRelativeToMiddleGrey()
         {
             // A frame exposed to middle grey (18 % linear, ~0.46 in gamma) keeps the multiplier's intensity.
-            float middleGrey = Mathf.LinearToGammaSpace(LightEstimateMapping.MiddleGrey);
-            Assert.That(LightEstimateMapping.IntensityFromBrightness(middleGrey, 1f), Is.EqualTo(1f).Within(1e-4f));
-            Assert.That(LightEstimateMapping.IntensityFromBrightness(middleGrey, 2f), Is.EqualTo(2f).Within(1e-4f));
+            float middleGrey = Mathf.LinearToGammaSpace(EstimatedLight.MiddleGrey);
+            Assert.That(EstimatedLight.IntensityFromBrightness(middleGrey, 1f), Is.EqualTo(1f).Within(1e-4f));
+            Assert.That(EstimatedLight.IntensityFromBrightness(middleGrey, 2f), Is.EqualTo(2f).Within(1e-4f));
             // Gamma, not linear: half the gamma value is about a fifth of the light.
-            float half = LightEstimateMapping.IntensityFromBrightness(middleGrey * 0.5f, 1f);
+            float half = EstimatedLight.IntensityFromBrightness(middleGrey * 0.5f, 1f);
             Assert.That(half, Is.InRange(0.18f, 0.25f));
-            Assert.That(LightEstimateMapping.IntensityFromBrightness(0f, 1f), Is.EqualTo(0f));
-            Assert.That(LightEstimateMapping.IntensityFromBrightness(1f, 1f), Is.EqualTo(1f / LightEstimateMapping.MiddleGrey).Within(1e-4f));
-            Assert.That(LightEstimateMapping.IntensityFromBrightness(1f, 100f), Is.EqualTo(LightEstimateMapping.MaximumIntensity));
-            Assert.That(LightEstimateMapping.IntensityFromBrightness(0.5f, float.NaN), Is.EqualTo(0f));
-            Assert.That(LightEstimateMapping.IntensityFromBrightness(0.5f, -1f), Is.EqualTo(0f));
+            Assert.That(EstimatedLight.IntensityFromBrightness(0f, 1f), Is.EqualTo(0f));
+            Assert.That(EstimatedLight.IntensityFromBrightness(1f, 1f), Is.EqualTo(1f / EstimatedLight.MiddleGrey).Within(1e-4f));
+            Assert.That(EstimatedLight.IntensityFromBrightness(1f, 100f), Is.EqualTo(EstimatedLight.MaximumIntensity));
+            Assert.That(EstimatedLight.IntensityFromBrightness(0.5f, float.NaN), Is.EqualTo(0f));
+            Assert.That(EstimatedLight.IntensityFromBrightness(0.5f, -1f), Is.EqualTo(0f));
         }
 
         [Test]
@@ -155,7 +155,7 @@ namespace SailingPlus.ARWater.Tests
         public void TheMainLightColourConversionGivesBackTheLinearHueInBothColourSpaces()
         {
             var linear = new Color(0.9f, 0.6f, 0.3f);
-            Color lightColor = LightEstimateMapping.MainLightColor(linear);
+            Color lightColor = EstimatedLight.MainLightColor(linear);
             // Linear project (URP sets GraphicsSettings.lightsUseLinearIntensity): Unity lights with color.linear * intensity.
             Color lit = lightColor.linear;
             Assert.That(lit.r, Is.EqualTo(1f).Within(1e-4f));
@@ -164,20 +164,20 @@ namespace SailingPlus.ARWater.Tests
             // Gamma project: shading is in gamma space, so the colour is the gamma encoding of that hue itself.
             Assert.That(lightColor.g, Is.EqualTo(Mathf.LinearToGammaSpace(0.6f / 0.9f)).Within(1e-5f));
             // Brightness is the intensity's: a brighter light of the same hue gives the same colour; no light, black.
-            Color brighter = LightEstimateMapping.MainLightColor(new Color(9f, 6f, 3f));
+            Color brighter = EstimatedLight.MainLightColor(new Color(9f, 6f, 3f));
             Assert.That(new[] { brighter.r, brighter.g, brighter.b }, Is.EqualTo(new[] { lightColor.r, lightColor.g, lightColor.b }).Within(1e-6f));
-            Assert.That(LightEstimateMapping.MainLightColor(new Color(0f, 0f, 0f)), Is.EqualTo(new Color(0f, 0f, 0f, 1f)));
+            Assert.That(EstimatedLight.MainLightColor(new Color(0f, 0f, 0f)), Is.EqualTo(new Color(0f, 0f, 0f, 1f)));
         }
 
         [Test]
         public void AColourTemperatureTurnsItOnWithinUnitysRange()
         {
             MergeOne(new ARLightEstimationData { averageColorTemperature = 500f }, out LightEstimate target);
-            LightSettings s = LightEstimateMapping.Apply(s_Authored, target);
+            LightSettings s = EstimatedLight.Apply(s_Authored, target);
             Assert.That(s.useColorTemperature, Is.True);
-            Assert.That(s.colorTemperature, Is.EqualTo(LightEstimateMapping.MinimumColorTemperature));
+            Assert.That(s.colorTemperature, Is.EqualTo(EstimatedLight.MinimumColorTemperature));
             MergeOne(new ARLightEstimationData { averageColorTemperature = 5200f }, out target);
-            Assert.That(LightEstimateMapping.Apply(s_Authored, target).colorTemperature, Is.EqualTo(5200f));
+            Assert.That(EstimatedLight.Apply(s_Authored, target).colorTemperature, Is.EqualTo(5200f));
         }
 
         [TestCase(0.3f, -0.8f, 0.5f)]
@@ -189,7 +189,7 @@ namespace SailingPlus.ARWater.Tests
         public void TheMainLightDirectionBecomesTheLightsForward(float x, float y, float z)
         {
             var direction = new Vector3(x, y, z);
-            Assert.That(LightEstimateMapping.TryRotation(direction, out Quaternion rotation), Is.True);
+            Assert.That(EstimatedLight.TryRotation(direction, out Quaternion rotation), Is.True);
             Assert.That(GeometryTestUtil.IsFinite(rotation), Is.True);
             Vector3 forward = rotation * Vector3.forward;
             Assert.That(Vector3.Angle(forward, direction), Is.LessThan(0.05f), "forward " + forward);
@@ -200,13 +200,13 @@ namespace SailingPlus.ARWater.Tests
         public void AZeroOrBrokenDirectionKeepsTheLastRotation()
         {
             var target = new LightEstimate();
-            LightEstimateMapping.Merge(ref target, new ARLightEstimationData { mainLightDirection = new Vector3(0f, -1f, 1f) }, 1f);
+            EstimatedLight.Merge(ref target, new ARLightEstimationData { mainLightDirection = new Vector3(0f, -1f, 1f) }, 1f);
             Quaternion last = target.rotation;
             foreach (var bad in new[] { Vector3.zero, new Vector3(1e-9f, 0f, 0f), new Vector3(float.NaN, -1f, 0f), new Vector3(0f, float.PositiveInfinity, 0f) })
             {
-                Assert.That(LightEstimateMapping.TryRotation(bad, out Quaternion r), Is.False, bad.ToString());
+                Assert.That(EstimatedLight.TryRotation(bad, out Quaternion r), Is.False, bad.ToString());
                 Assert.That(r, Is.EqualTo(Quaternion.identity));
-                Assert.That(LightEstimateMapping.Merge(ref target, new ARLightEstimationData { mainLightDirection = bad }, 1f), Is.EqualTo(LightEstimateFields.None));
+                Assert.That(EstimatedLight.Merge(ref target, new ARLightEstimationData { mainLightDirection = bad }, 1f), Is.EqualTo(LightEstimateFields.None));
                 Assert.That(target.rotation, Is.EqualTo(last), "kept");
                 Assert.That(target.Has(LightEstimateFields.Direction), Is.True, "still estimated");
             }
@@ -216,10 +216,10 @@ namespace SailingPlus.ARWater.Tests
         public void NonFiniteValuesAreIgnoredAndFieldsMissingFromAFrameKeepTheirLastValue()
         {
             var target = new LightEstimate();
-            LightEstimateMapping.Merge(ref target, new ARLightEstimationData { averageMainLightBrightness = 0.6f, mainLightColor = new Color(1f, 0.5f, 0.5f), ambientSphericalHarmonics = Probe(1f) }, 1f);
+            EstimatedLight.Merge(ref target, new ARLightEstimationData { averageMainLightBrightness = 0.6f, mainLightColor = new Color(1f, 0.5f, 0.5f), ambientSphericalHarmonics = Probe(1f) }, 1f);
             var broken = Probe(1f);
             broken[1, 4] = float.NaN;
-            var provided = LightEstimateMapping.Merge(ref target, new ARLightEstimationData
+            var provided = EstimatedLight.Merge(ref target, new ARLightEstimationData
             {
                 averageMainLightBrightness = float.NaN,
                 mainLightColor = new Color(float.NaN, 1f, 1f),
@@ -234,20 +234,20 @@ namespace SailingPlus.ARWater.Tests
             Assert.That(target.Has(LightEstimateFields.ColorTemperature), Is.False);
 
             // An empty frame keeps everything.
-            Assert.That(LightEstimateMapping.Merge(ref target, new ARLightEstimationData(), 1f), Is.EqualTo(LightEstimateFields.None));
+            Assert.That(EstimatedLight.Merge(ref target, new ARLightEstimationData(), 1f), Is.EqualTo(LightEstimateFields.None));
             Assert.That(target.fields, Is.EqualTo(LightEstimateFields.Intensity | LightEstimateFields.Color | LightEstimateFields.AmbientProbe));
         }
 
         [Test]
         public void TheSmoothingFactorIsExponentialInDt()
         {
-            Assert.That(LightEstimateMapping.SmoothingFactor(0.3f, 0.3f), Is.EqualTo(1f - Mathf.Exp(-1f)).Within(1e-6f));
-            Assert.That(LightEstimateMapping.SmoothingFactor(0f, 0.3f), Is.EqualTo(0f));
-            Assert.That(LightEstimateMapping.SmoothingFactor(-0.1f, 0.3f), Is.EqualTo(0f));
-            Assert.That(LightEstimateMapping.SmoothingFactor(float.NaN, 0.3f), Is.EqualTo(0f));
-            Assert.That(LightEstimateMapping.SmoothingFactor(0.016f, 0f), Is.EqualTo(1f), "no smoothing: snap");
-            Assert.That(LightEstimateMapping.SmoothingFactor(0.016f, float.NaN), Is.EqualTo(1f));
-            Assert.That(LightEstimateMapping.SmoothingFactor(float.PositiveInfinity, 0.3f), Is.EqualTo(1f));
+            Assert.That(EstimatedLight.SmoothingFactor(0.3f, 0.3f), Is.EqualTo(1f - Mathf.Exp(-1f)).Within(1e-6f));
+            Assert.That(EstimatedLight.SmoothingFactor(0f, 0.3f), Is.EqualTo(0f));
+            Assert.That(EstimatedLight.SmoothingFactor(-0.1f, 0.3f), Is.EqualTo(0f));
+            Assert.That(EstimatedLight.SmoothingFactor(float.NaN, 0.3f), Is.EqualTo(0f));
+            Assert.That(EstimatedLight.SmoothingFactor(0.016f, 0f), Is.EqualTo(1f), "no smoothing: snap");
+            Assert.That(EstimatedLight.SmoothingFactor(0.016f, float.NaN), Is.EqualTo(1f));
+            Assert.That(EstimatedLight.SmoothingFactor(float.PositiveInfinity, 0.3f), Is.EqualTo(1f));
         }
 
         static LightEstimate Estimate(float intensity, Color color, Quaternion rotation, float probe) => new LightEstimate
@@ -262,7 +262,7 @@ namespace SailingPlus.ARWater.Tests
         static LightEstimate Run(LightEstimate from, LightEstimate to, float seconds, int frames, float smoothingTime)
         {
             float dt = seconds / frames;
-            for (int i = 0; i < frames; i++) from = LightEstimateMapping.Step(from, to, LightEstimateMapping.SmoothingFactor(dt, smoothingTime));
+            for (int i = 0; i < frames; i++) from = EstimatedLight.Step(from, to, EstimatedLight.SmoothingFactor(dt, smoothingTime));
             return from;
         }
 
@@ -289,17 +289,17 @@ namespace SailingPlus.ARWater.Tests
         public void TheFirstEstimateIsTakenAtOnceAndLaterOnesAreSmoothed()
         {
             var first = Estimate(1.5f, Color.red, Quaternion.Euler(45f, 10f, 0f), 0.5f);
-            LightEstimate current = LightEstimateMapping.Step(default, first, 0.1f);
+            LightEstimate current = EstimatedLight.Step(default, first, 0.1f);
             Assert.That(current.fields, Is.EqualTo(first.fields));
             Assert.That(current.intensity, Is.EqualTo(1.5f));
             Assert.That(current.color, Is.EqualTo(Color.red));
             Assert.That(current.ambientProbe, Is.EqualTo(Probe(0.5f)));
 
             var second = Estimate(0.5f, Color.blue, Quaternion.Euler(45f, 10f, 0f), 0.5f);
-            current = LightEstimateMapping.Step(current, second, 0.1f);
+            current = EstimatedLight.Step(current, second, 0.1f);
             Assert.That(current.intensity, Is.EqualTo(1.4f).Within(1e-5f));
-            Assert.That(LightEstimateMapping.Step(current, second, 0f).intensity, Is.EqualTo(current.intensity), "dt 0: nothing moves");
-            Assert.That(LightEstimateMapping.Step(current, second, float.NaN).intensity, Is.EqualTo(current.intensity));
+            Assert.That(EstimatedLight.Step(current, second, 0f).intensity, Is.EqualTo(current.intensity), "dt 0: nothing moves");
+            Assert.That(EstimatedLight.Step(current, second, float.NaN).intensity, Is.EqualTo(current.intensity));
         }
 
         [Test]
@@ -307,19 +307,19 @@ namespace SailingPlus.ARWater.Tests
         {
             // What the component writes while running (the estimated fields over the authored light) and on disable
             // (the authored light: the estimate with no field).
-            var running = LightEstimateMapping.Apply(s_Authored, Estimate(0.4f, Color.cyan, Quaternion.Euler(80f, 0f, 0f), 1f));
+            var running = EstimatedLight.Apply(s_Authored, Estimate(0.4f, Color.cyan, Quaternion.Euler(80f, 0f, 0f), 1f));
             Assert.That(running.intensity, Is.EqualTo(0.4f));
-            AssertSame(LightEstimateMapping.Apply(s_Authored, new LightEstimate()), s_Authored, "restored");
+            AssertSame(EstimatedLight.Apply(s_Authored, new LightEstimate()), s_Authored, "restored");
         }
 
         [Test]
         public void TheTogglesLetThroughTheirFields()
         {
-            Assert.That(LightEstimateMapping.Enabled(true, true, true, true), Is.EqualTo(LightEstimateFields.Direction | LightEstimateFields.Intensity
+            Assert.That(EstimatedLight.Enabled(true, true, true, true), Is.EqualTo(LightEstimateFields.Direction | LightEstimateFields.Intensity
                 | LightEstimateFields.Color | LightEstimateFields.ColorTemperature | LightEstimateFields.AmbientProbe));
-            Assert.That(LightEstimateMapping.Enabled(false, false, false, false), Is.EqualTo(LightEstimateFields.None));
-            Assert.That(LightEstimateMapping.Enabled(false, false, true, false), Is.EqualTo(LightEstimateFields.Color | LightEstimateFields.ColorTemperature));
-            Assert.That(LightEstimateMapping.Enabled(true, false, false, true), Is.EqualTo(LightEstimateFields.Direction | LightEstimateFields.AmbientProbe));
+            Assert.That(EstimatedLight.Enabled(false, false, false, false), Is.EqualTo(LightEstimateFields.None));
+            Assert.That(EstimatedLight.Enabled(false, false, true, false), Is.EqualTo(LightEstimateFields.Color | LightEstimateFields.ColorTemperature));
+            Assert.That(EstimatedLight.Enabled(true, false, false, true), Is.EqualTo(LightEstimateFields.Direction | LightEstimateFields.AmbientProbe));
         }
 
         [Test]
@@ -342,9 +342,9 @@ namespace SailingPlus.ARWater.Tests
             {
                 for (int i = 0; i < 100; i++)
                 {
-                    LightEstimateMapping.Merge(ref target, data, 1f);
-                    current = LightEstimateMapping.Step(current, target, LightEstimateMapping.SmoothingFactor(1f / 60f, 0.3f));
-                    applied = LightEstimateMapping.Apply(s_Authored, current);
+                    EstimatedLight.Merge(ref target, data, 1f);
+                    current = EstimatedLight.Step(current, target, EstimatedLight.SmoothingFactor(1f / 60f, 0.3f));
+                    applied = EstimatedLight.Apply(s_Authored, current);
                 }
             });
             Assert.That(bytes, Is.Zero);

@@ -59,8 +59,8 @@ namespace SailingPlus.ARWater.AR
     }
 
     // AR Foundation's light estimate -> the scene's light and ambient probe, pure; what each AR Foundation 6.0 value means
-    // and why (gamma-space Light.color, URP 17.0.4 lightsUseLinearIntensity): Tools~/DESIGN.md ("LightEstimateMapping").
-    internal static class LightEstimateMapping
+    // and why (gamma-space Light.color, URP 17.0.4 lightsUseLinearIntensity): Tools~/DESIGN.md ("EstimatedLight").
+    internal static class EstimatedLight
     {
         // Linear reflectance of photographic middle grey.
         public const float MiddleGrey = 0.18f;
