@@ -155,8 +155,8 @@ namespace SailingPlus.ARWater
             }
 
             Material source = water.runtimeMaterial;
-            FlowBlock.Copy(source, _instance);
-            _instance.SetVector(ShaderIDs.CausticsPhase, FlowBlock.CausticsPhase(Time.timeAsDouble, _instance));
+            FlowProperties.Copy(source, _instance);
+            _instance.SetVector(ShaderIDs.CausticsPhase, FlowProperties.CausticsPhase(Time.timeAsDouble, _instance));
             _instance.SetFloat(ShaderIDs.CausticsDepth, CausticsPlacement.LookupDepth(_depth));
             CausticsKeywords.ApplyTo(_instance, water.effects);
         }

@@ -3,7 +3,7 @@ using UnityEngine;
 namespace SailingPlus.ARWater
 {
     // The flow parameters the water and caustics materials share (Tools~/DESIGN.md, "Caustics material").
-    internal static class FlowBlock
+    internal static class FlowProperties
     {
         static readonly int[] s_Textures = { ShaderIDs.FlowMap, ShaderIDs.NormalMap };
         static readonly int[] s_Floats = { ShaderIDs.Tiling, ShaderIDs.FlowSpeed, ShaderIDs.FlowStrength, ShaderIDs.FlowOffset, ShaderIDs.NormalStrength };
