@@ -16,9 +16,9 @@ namespace SailingPlus.ARWater.Tools.Tests.Unity
             public static string PlanarReflection => AssetGuids.Of("Runtime/Reflection/PlanarReflection.cs");
             public static string CausticsPlane => AssetGuids.Of("Runtime/Caustics/CausticsPlane.cs");
             public static string BackgroundPlane => AssetGuids.Of("Runtime/AR/BackgroundPlane.cs");
-            public static string ARCameraFeed => AssetGuids.Of("Runtime/AR/ARCameraFeed.cs");
+            public static string ARCameraFeed => AssetGuids.Of("Runtime/Feed/AR/ARCameraFeed.cs");
             public static string ARLightEstimation => AssetGuids.Of("Runtime/AR/ARLightEstimation.cs");
-            public static string ARWaterDepth => AssetGuids.Of("Runtime/AR/ARWaterDepth.cs");
+            public static string ARWaterDepth => AssetGuids.Of("Runtime/Depth/AR/ARWaterDepth.cs");
             public static string WaterQualityGovernor => AssetGuids.Of("Runtime/Quality/WaterQualityGovernor.cs");
             public static string TapToPlace => AssetGuids.Of("Samples~/ARWaterDemo/Scripts/TapToPlace.cs");
             public static string PinchToResize => AssetGuids.Of("Samples~/ARWaterDemo/Scripts/PinchToResize.cs");
