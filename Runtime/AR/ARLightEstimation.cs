@@ -13,7 +13,10 @@ namespace SailingPlus.ARWater.AR
     [AddComponentMenu("Sailing+/AR Water/AR Light Estimation")]
     public sealed partial class ARLightEstimation : MonoBehaviour
     {
-        /// <summary>What keeps the estimate from reaching the light (<see cref="LightEstimationProblems.None"/> when nothing does).</summary>
+        /// <summary>
+        /// What keeps the estimate from reaching the light (<see cref="LightEstimationProblems.None"/> when nothing
+        /// does).
+        /// </summary>
         public LightEstimationProblems problems => _problems;
 
         /// <summary>The ARCameraManager in use (the assigned one, else this GameObject's).</summary>
@@ -30,7 +33,6 @@ namespace SailingPlus.ARWater.AR
 
         /// <summary>The camera frames received since the component was enabled.</summary>
         public int framesReceived => _frames;
-
 
         ARCameraManager _manager;
         Light _light;

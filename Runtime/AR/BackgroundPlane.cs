@@ -8,21 +8,25 @@ namespace SailingPlus.ARWater.AR
     /// The paper's background plane: a quad showing the camera image that orbits the water, turned by the camera's yaw,
     /// so the planar reflection mirrors the room; the main camera never draws it.
     /// </summary>
-    // Placed in PlanarReflection.beforeReflectionRender: after AR Foundation's pose driver (onBeforeRender), per camera.
+    // Placed in PlanarReflection.beforeReflectionRender: after AR Foundation's pose driver (onBeforeRender), per
+    // camera.
     [DisallowMultipleComponent]
     [RequireComponent(typeof(MeshFilter), typeof(MeshRenderer))]
     [AddComponentMenu("Sailing+/AR Water/Background Plane")]
     public sealed partial class BackgroundPlane : MonoBehaviour
     {
-        /// <summary>What is wrong with the plane's setup (<see cref="BackgroundPlaneProblems.None"/> when nothing is).</summary>
+        /// <summary>
+        /// What is wrong with the plane's setup (<see cref="BackgroundPlaneProblems.None"/> when nothing is).
+        /// </summary>
         public BackgroundPlaneProblems problems => _problems;
 
         /// <summary>The reflection in use (the field, or the one found for an empty field).</summary>
         public PlanarReflection boundReflection => _boundReflection;
 
-        /// <summary>The main camera in use (the field, or the XR Origin's or MainCamera-tagged camera for an empty field).</summary>
+        /// <summary>
+        /// The main camera in use (the field, or the XR Origin's or MainCamera-tagged camera for an empty field).
+        /// </summary>
         public Camera boundMainCamera => _camera;
-
 
         MeshFilter _filter;
         MeshRenderer _renderer;

@@ -58,7 +58,8 @@ namespace SailingPlus.ARWater.AR
         public float colorTemperature;
     }
 
-    // AR Foundation's light estimate -> the scene's light and ambient probe, pure; what each AR Foundation 6.0 value means
+    // AR Foundation's light estimate -> the scene's light and ambient probe, pure; what each AR Foundation 6.0 value
+    // means
     // and why (gamma-space Light.color, URP 17.0.4 lightsUseLinearIntensity): Tools~/DESIGN.md ("EstimatedLight").
     internal static class EstimatedLight
     {
@@ -149,7 +150,8 @@ namespace SailingPlus.ARWater.AR
         }
 
         // Colour components clamped to >= 0, alpha 1; false when one is not finite.
-        // The hue of a linear per-channel intensity, gamma-encoded: Light.color is gamma-space in Linear and Gamma projects.
+        // The hue of a linear per-channel intensity, gamma-encoded: Light.color is gamma-space in Linear and Gamma
+        // projects.
         public static Color MainLightColor(Color linearIntensity)
         {
             float max = Mathf.Max(linearIntensity.r, Mathf.Max(linearIntensity.g, linearIntensity.b));
@@ -226,10 +228,10 @@ namespace SailingPlus.ARWater.AR
             return s;
         }
 
-        // ARCore's Environmental HDR (what the sample and the setup fix request): it puts the glint where the real light is.
+        // ARCore's Environmental HDR (what the sample and the setup fix request): it puts the glint where the real
+        // light is.
         public const LightEstimation EnvironmentalHdr = LightEstimation.MainLightDirection | LightEstimation.MainLightIntensity
             | LightEstimation.AmbientSphericalHarmonics;
-
 
         static bool IsFinite(SphericalHarmonicsL2 sh)
         {

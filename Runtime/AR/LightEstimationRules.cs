@@ -4,7 +4,9 @@ using UnityEngine.XR.ARFoundation;
 
 namespace SailingPlus.ARWater.AR
 {
-    /// <summary>What keeps AR light estimates from reaching the light (<see cref="ARLightEstimation.problems"/>).</summary>
+    /// <summary>
+    /// What keeps AR light estimates from reaching the light (<see cref="ARLightEstimation.problems"/>).
+    /// </summary>
     [Flags]
     public enum LightEstimationProblems
     {

@@ -2,7 +2,8 @@ using UnityEngine;
 
 namespace SailingPlus.ARWater
 {
-    // The real world's depth image as shader globals (ARWaterDepth publishes it); withdrawn, Params.x = 0 changes nothing.
+    // The real world's depth image as shader globals (ARWaterDepth publishes it); withdrawn, Params.x = 0 changes
+    // nothing.
     internal static class EnvironmentDepthImage
     {
         static Object s_Owner;
@@ -57,7 +58,8 @@ namespace SailingPlus.ARWater
             Shader.SetGlobalVector(ShaderIDs.EnvironmentDepthParams, Vector4.zero);
         }
 
-        // The display transform's rows as ARCore applies (u, v, 1, 0) * M (ARCoreBackground.shader, ARCore XR Plugin 6.0.7).
+        // The display transform's rows as ARCore applies (u, v, 1, 0) * M (ARCoreBackground.shader, ARCore XR Plugin
+        // 6.0.7).
         public static bool TryDisplayUVRows(Matrix4x4 display, out Vector4 rowU, out Vector4 rowV)
         {
             rowU = new Vector4(display.m00, display.m10, display.m20, 0f);

@@ -1,22 +1,24 @@
 namespace SailingPlus.ARWater
 {
-    /// <summary>How much of the real world's depth a camera renders with (Tools~/DESIGN.md, "Depth tier").</summary>
+    /// <summary>
+    /// How much of the real world's depth a camera renders the water with (<see
+    /// cref="WaterSurface.environmentDepth"/>).
+    /// </summary>
     public enum EnvironmentDepthLevel
     {
         /// <summary>
-        /// No real-world depth, as on the paper's phone: the water renders exactly as without the depth tier.
+        /// No real-world depth (as on the paper's phone): the water renders as without the depth tier.
         /// </summary>
         None = 0,
         /// <summary>
-        /// AR Foundation's background pass writes the real world's depth into the camera's depth buffer, so real
-        /// objects in front of the water hide it, but URP's depth texture does not hold that depth: the water only
-        /// pulls its depth test towards the camera, so the real surface it lies on does not hide it.
+        /// Real objects in front of the water hide it (depth buffer), but the water cannot read their depth.
         /// </summary>
         DepthBuffer = 1,
         /// <summary>
-        /// URP's depth texture holds it too: the depth tier (_DEPTH) scales refraction and absorption by the water's
-        /// thickness and fades the water where a real object rises through it.
+        /// The full depth tier: refraction and colour follow the water's thickness, and real objects rising through it
+        /// fade it.
         /// </summary>
+
         DepthTexture = 2,
     }
 }

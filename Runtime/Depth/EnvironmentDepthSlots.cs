@@ -2,7 +2,8 @@ using System;
 
 namespace SailingPlus.ARWater
 {
-    // EnvironmentDepth's fixed (owner, camera, level) slots over plain references, so it runs headless; dead owners' are reused.
+    // EnvironmentDepth's fixed (owner, camera, level) slots over plain references, so it runs headless; dead owners'
+    // are reused.
     internal sealed class EnvironmentDepthSlots<TOwner, TCamera> where TOwner : class where TCamera : class
     {
         readonly TOwner[] _owners;

@@ -38,7 +38,8 @@ namespace SailingPlus.ARWater
             s_ReflectionScale = 0f;
         }
 
-        // The last frame any reader reported, what read it, and the background plane's largest reflection scale (0: none).
+        // The last frame any reader reported, what read it, and the background plane's largest reflection scale (0:
+        // none).
         public static int lastFrame => s_Frame;
         public static CameraFeedReaders lastReaders => s_Readers;
         public static float lastReflectionScale => s_ReflectionScale;
@@ -76,7 +77,8 @@ namespace SailingPlus.ARWater
 
         static bool Within(int frame, int since) => since != int.MinValue && frame - since >= 0 && frame - since <= GraceFrames;
 
-        // The configured scale, or for the background plane alone no more than the reflection texture it is seen through.
+        // The configured scale, or for the background plane alone no more than the reflection texture it is seen
+        // through.
         public static float Scale(float configuredScale, CameraFeedReaders readers, float reflectionScale)
         {
             if ((readers & (CameraFeedReaders.AnalyticReflection | CameraFeedReaders.Refraction)) != 0) return configuredScale;

@@ -9,7 +9,8 @@ namespace SailingPlus.ARWater
         // Within about 0.06 degrees of vertical the camera's up gives the yaw.
         const float VerticalEpsilon = 1e-3F;
 
-        // The yaw blends from the forward's to the up's down to VerticalEpsilon, so a rolled camera never makes the plane jump.
+        // The yaw blends from the forward's to the up's down to VerticalEpsilon, so a rolled camera never makes the
+        // plane jump.
         const float BlendBelow = 0.0157F;
 
         // Size never goes below this, so a transform never gets a zero (singular) scale.
@@ -73,7 +74,8 @@ namespace SailingPlus.ARWater
             return new Pose(position, Quaternion.LookRotation(forward, up));
         }
 
-        // The bounding box of the camera's view volume cut by the plane, so a pitched mirrored camera sees no black corners.
+        // The bounding box of the camera's view volume cut by the plane, so a pitched mirrored camera sees no black
+        // corners.
         public static Vector2 PlaneSize(Pose planePose, Matrix4x4 viewerWorldToCamera, Matrix4x4 projection, float minimumSize)
         {
             Pose pose = SafePose(planePose);
@@ -115,7 +117,8 @@ namespace SailingPlus.ARWater
             return PlaneSize(planePose, viewer, projection, minimumSize);
         }
 
-        // The quad's UV layout as two world covectors: the camera image upright and unmirrored from the camera; never NaN.
+        // The quad's UV layout as two world covectors: the camera image upright and unmirrored from the camera; never
+        // NaN.
         public static void PlaneUVMapping(Pose planePose, Vector2 planeSize, out Vector4 u, out Vector4 v)
         {
             Pose pose = SafePose(planePose);

@@ -2,7 +2,8 @@ using UnityEngine;
 
 namespace SailingPlus.ARWater
 {
-    // The caustics quad lies just under the water, on the real ground an AR water stands on; depth only feeds the sun map.
+    // The caustics quad lies just under the water, on the real ground an AR water stands on; depth only feeds the sun
+    // map.
     internal static class CausticsPlacement
     {
         // Under the water it is seen through, too close to it for parallax to show.
@@ -15,7 +16,8 @@ namespace SailingPlus.ARWater
             return Finite.Or(waterPosition, Vector3.zero) - up * SurfaceOffset;
         }
 
-        // Covers the water's world size whatever the parent's scale; bad scale counts as 1, a bad size as 0 (never NaN).
+        // Covers the water's world size whatever the parent's scale; bad scale counts as 1, a bad size as 0 (never
+        // NaN).
         public static Vector2 MeshSize(Vector2 waterWorldSize, Vector3 planeLossyScale)
             => new Vector2(LocalLength(waterWorldSize.x, planeLossyScale.x), LocalLength(waterWorldSize.y, planeLossyScale.z));
 
@@ -29,7 +31,8 @@ namespace SailingPlus.ARWater
         // The depth the sun-map lookup uses (_CausticsDepth): the requested one, NaN/infinite or negative as 0.
         public static float LookupDepth(float depth) => Finite.Is(depth) && depth > 0F ? depth : 0F;
 
-        // With real depth in the depth buffer, Geometry - 1: its pulled depth test meets the real ground alone (Tools~/DESIGN.md).
+        // With real depth in the depth buffer, Geometry - 1: its pulled depth test meets the real ground alone
+        // (Tools~/DESIGN.md).
         public const int BeforeOpaquesQueue = 2000 - 1;   // RenderQueue.Geometry - 1
 
         public static int DrawQueue(EnvironmentDepthLevel level, int materialQueue)

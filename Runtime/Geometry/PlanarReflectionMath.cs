@@ -6,7 +6,8 @@ namespace SailingPlus.ARWater
     // The paper's mirror matrix (eq. 1) and oblique near plane (eq. 2); conventions and derivations: Tools~/DESIGN.md.
     internal static class PlanarReflectionMath
     {
-        // Plane (a, b, c, d) with a unit normal; false, and Vector4.zero ("no plane"), for a zero or NaN normal or point.
+        // Plane (a, b, c, d) with a unit normal; false, and Vector4.zero ("no plane"), for a zero or NaN normal or
+        // point.
         public static bool TryMakePlane(Vector3 point, Vector3 normal, out Vector4 plane)
         {
             if (Finite.Is(point) && Finite.TryNormalize(normal, out Vector3 n))

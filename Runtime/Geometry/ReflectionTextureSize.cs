@@ -9,7 +9,8 @@ namespace SailingPlus.ARWater
         // Half the width and half the height: the paper's "quarter of the resolution".
         public const float DefaultScale = 0.5F;
 
-        // round(size * scale) per axis in [1, camera size]; a bad scale counts as DefaultScale, an unknown camera size as 1.
+        // round(size * scale) per axis in [1, camera size]; a bad scale counts as DefaultScale, an unknown camera size
+        // as 1.
         public static Vector2Int Compute(int cameraPixelWidth, int cameraPixelHeight, float scale)
         {
             float s = Finite.Is(scale) && scale > 0F ? Mathf.Min(scale, 1F) : DefaultScale;

@@ -6,7 +6,8 @@ namespace SailingPlus.ARWater
     // The part of a camera's view a convex quad covers (the water, for a reflection rendered only where it is seen).
     internal static class ScreenBounds
     {
-        // The quad's viewport rectangle (as Camera.rect), clipped to the view volume first so it stays finite, grown by margin.
+        // The quad's viewport rectangle (as Camera.rect), clipped to the view volume first so it stays finite, grown by
+        // margin.
         public static bool TryCompute(Matrix4x4 viewProjection, Vector3 c0, Vector3 c1, Vector3 c2, Vector3 c3, float margin, out Rect viewport)
         {
             viewport = Rect.zero;

@@ -3,7 +3,8 @@ using UnityEngine;
 
 namespace SailingPlus.ARWater
 {
-    // The flow phase in double, so the shader never sees a float time that stutters after a day (Tools~/DESIGN.md, "Time").
+    // The flow phase in double, so the shader never sees a float time that stutters after a day (Tools~/DESIGN.md,
+    // "Time").
     internal static class WaterClock
     {
         // The largest float below 1: a double just under 1 must not round up to 1 and leave [0, 1).

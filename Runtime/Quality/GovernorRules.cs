@@ -100,7 +100,8 @@ namespace SailingPlus.ARWater
         static float Finite(float v, float fallback, float min, float max)
             => float.IsNaN(v) || float.IsInfinity(v) ? fallback : Math.Max(min, Math.Min(max, v));
 
-        // The busiest of main thread, render thread and GPU (FrameTimingManager) shows headroom under the 30 fps cap; the frame
+        // The busiest of main thread, render thread and GPU (FrameTimingManager) shows headroom under the 30 fps cap;
+        // the frame
         // interval shows only overload. NaN for nothing usable.
         public static float FrameCostMs(bool hasTimings, double mainThreadMs, double presentWaitMs, double renderThreadMs,
             double gpuMs, float unscaledDeltaTime)
@@ -121,7 +122,8 @@ namespace SailingPlus.ARWater
         {
             if (count <= 0) return float.NaN;
             Array.Copy(values, scratch, count);
-            // Insertion sort: windows are tens of frames, and it allocates nothing (Array.Sort may box comparers on Mono).
+            // Insertion sort: windows are tens of frames, and it allocates nothing (Array.Sort may box comparers on
+            // Mono).
             for (int i = 1; i < count; i++)
             {
                 float v = scratch[i];

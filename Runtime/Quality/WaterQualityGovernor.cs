@@ -20,7 +20,6 @@ namespace SailingPlus.ARWater
         /// <summary>What the governor did after the last frame.</summary>
         public GovernorAction lastAction => _lastAction;
 
-
         /// <summary>Raised when the governor steps the water's tier (after it set WaterSurface.quality).</summary>
         public event System.Action<WaterQualityGovernor> tierChanged;
 

@@ -24,7 +24,6 @@ namespace SailingPlus.ARWater
         /// <summary>The water this reflection belongs to (on the same GameObject).</summary>
         public WaterSurface water => _water;
 
-
         /// <summary>
         /// The background plane's layer, always drawn by the reflection (set by BackgroundPlane; -1: none).
         /// </summary>
@@ -35,8 +34,7 @@ namespace SailingPlus.ARWater
         }
 
         /// <summary>
-        /// Smallest width and height of the background plane (set by BackgroundPlane from its minimumSize, so that the
-        /// analytic tier maps the camera image onto the rectangle the planar tier's quad covers).
+        /// The background plane's smallest width and height, set by BackgroundPlane, so the analytic tier matches it.
         /// </summary>
         public float backgroundMinimumSize
         {
@@ -45,8 +43,7 @@ namespace SailingPlus.ARWater
         }
 
         /// <summary>
-        /// BackgroundPlane's default minimumSize (its field's initializer, 1f): what the analytic tier uses while no
-        /// BackgroundPlane says otherwise.
+        /// The <see cref="backgroundMinimumSize"/> used while no BackgroundPlane sets one (BackgroundPlane's default).
         /// </summary>
         public const float DefaultBackgroundMinimumSize = 1f;
 
@@ -58,9 +55,10 @@ namespace SailingPlus.ARWater
 
         /// <summary>
         /// Raised right before the reflection renders for a camera, with that camera and the background plane's pose
-        /// for it: BackgroundPlane moves its plane here, so the plane faces the very camera (and AR pose) the
-        /// reflection is rendered for.
+        /// for it.
         /// </summary>
+        // BackgroundPlane moves its plane here, so the plane faces the very camera (and AR pose) the reflection is for.
+
         public event Action<Camera, Pose> beforeReflectionRender;
 
         /// <summary>Whether a camera is any instance's reflection camera.</summary>
@@ -133,7 +131,8 @@ namespace SailingPlus.ARWater
             if (_water == null || !_water.isReady) return;
             CameraType type = camera.cameraType;
             if (type == CameraType.SceneView && !_reflectInSceneView) return;
-            // RenderSingleCamera raises no beginCameraRendering; this keeps another render of a reflection camera from recursing.
+            // RenderSingleCamera raises no beginCameraRendering; this keeps another render of a reflection camera from
+            // recursing.
             bool isReflection = IsReflectionCamera(camera);
             bool drawsWater = LayerRules.Contains(camera.cullingMask, _water.layer);
             if (!ReflectionRules.IsCandidate(type, isReflection, drawsWater)) return;
@@ -150,7 +149,8 @@ namespace SailingPlus.ARWater
             {
                 float radius = BackgroundOrbit.Radius(_backgroundRadius, _water.worldSize);
                 background = BackgroundOrbit.PlanePose(_water.center, _water.up, radius, _backgroundHeight, ReflectionRules.CameraRotation(view));
-                // The analytic tier's plane and image layout, as the BackgroundPlane's quad; per material, as each water has its own.
+                // The analytic tier's plane and image layout, as the BackgroundPlane's quad; per material, as each
+                // water has its own.
                 Vector2 backgroundSize = BackgroundOrbit.ReflectedPlaneSize(background, view, projection, plane, _backgroundMinimumSize);
                 BackgroundOrbit.PlaneUVMapping(background, backgroundSize, out Vector4 u, out Vector4 v);
                 material.SetVector(ShaderIDs.BackgroundPlane, BackgroundOrbit.AnalyticPlane(background));
@@ -169,7 +169,8 @@ namespace SailingPlus.ARWater
                 _water.GetCorners(out Vector3 c0, out Vector3 c1, out Vector3 c2, out Vector3 c3);
                 Matrix4x4 viewProjection = projection * view;
                 inView = ReflectionRules.IsInView(viewProjection, c0, c1, c2, c3);
-                // The water reads its screen UV offset by up to the distortion; no bounds (Rect.zero) renders the whole texture.
+                // The water reads its screen UV offset by up to the distortion; no bounds (Rect.zero) renders the whole
+                // texture.
                 if (inView) ScreenBounds.TryCompute(viewProjection, c0, c1, c2, c3, Mathf.Abs(material.GetFloat(ShaderIDs.ReflectionDistortion)), out bounds);
             }
 
@@ -234,8 +235,10 @@ namespace SailingPlus.ARWater
             RenderSettings.fog = false;
             try
             {
-                // Obsolete in URP 17, but SubmitRenderRequest inside beginCameraRendering fails with "Recursive rendering is not
-                // supported in SRP" (Unity-Technologies/BoatAttack issue #206); this renders before the camera, in its context.
+                // Obsolete in URP 17, but SubmitRenderRequest inside beginCameraRendering fails with "Recursive
+                // rendering is not
+                // supported in SRP" (Unity-Technologies/BoatAttack issue #206); this renders before the camera, in its
+                // context.
 #pragma warning disable CS0618
                 UniversalRenderPipeline.RenderSingleCamera(context, mirror);
 #pragma warning restore CS0618

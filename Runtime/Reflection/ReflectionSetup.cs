@@ -13,7 +13,8 @@ namespace SailingPlus.ARWater
 
     internal static class ReflectionSetup
     {
-        // The camera's own (AR) matrices mirrored about the water, the water as near plane (paper eq. 1, 2); false if not finite.
+        // The camera's own (AR) matrices mirrored about the water, the water as near plane (paper eq. 1, 2); false if
+        // not finite.
         public static bool TryCompute(Matrix4x4 worldToCamera, Matrix4x4 projection, Vector3 waterPoint, Vector3 waterNormal,
             float clipOffset, out ReflectionView view)
         {

@@ -3,7 +3,8 @@ using UnityEngine;
 
 namespace SailingPlus.ARWater
 {
-    // Renders only the water's part of the reflection, into a texture of that size, not Camera.rect (which URP blits through
+    // Renders only the water's part of the reflection, into a texture of that size, not Camera.rect (which URP blits
+    // through
     // an intermediate texture: URP 17.0.4 UniversalRenderer.RequiresIntermediateColorTexture).
     internal static class ReflectionViewport
     {
@@ -13,7 +14,8 @@ namespace SailingPlus.ARWater
         // One texel more on each side: the water's bilinear lookup at its bounds reads the texel beyond.
         public const int Padding = 1;
 
-        // The full texture's texels to render (y up) for the water's bounds; kept while they fit, so a step back and forth creates nothing.
+        // The full texture's texels to render (y up) for the water's bounds; kept while they fit, so a step back and
+        // forth creates nothing.
         public static RectInt Choose(Rect bounds, Vector2Int fullSize, Vector2Int current)
         {
             int width = Math.Max(fullSize.x, 1), height = Math.Max(fullSize.y, 1);

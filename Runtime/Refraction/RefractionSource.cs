@@ -7,7 +7,9 @@ namespace SailingPlus.ARWater
         None = 0,
         /// <summary>URP's opaque texture: the camera image, opaque boats and caustics.</summary>
         OpaqueTexture = 1,
-        /// <summary>The copy of the AR camera image (<c>ARCameraFeed</c>), when the opaque texture is unavailable.</summary>
+        /// <summary>
+        /// The copy of the AR camera image (<c>ARCameraFeed</c>), when the opaque texture is unavailable.
+        /// </summary>
         CameraFeed = 2,
     }
 }

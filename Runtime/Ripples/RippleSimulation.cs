@@ -51,7 +51,8 @@ namespace SailingPlus.ARWater
         public const int MinimumResolution = 8;
         public const int MaximumResolution = 1024;
 
-        // Cells per axis, within [MinimumResolution, MaximumResolution] (past that the cells grow); bad input: the smallest grid.
+        // Cells per axis, within [MinimumResolution, MaximumResolution] (past that the cells grow); bad input: the
+        // smallest grid.
         public static Vector2Int Resolution(Vector2 worldSize, float cellSize)
         {
             return new Vector2Int(Cells(worldSize.x, cellSize), Cells(worldSize.y, cellSize));
@@ -73,7 +74,8 @@ namespace SailingPlus.ARWater
             return (int)Math.Max(MinimumResolution, Math.Min(MaximumResolution, cells));
         }
 
-        // The fastest wave the grid carries stably at this step length: c dt sqrt(1/dx^2 + 1/dz^2) = sqrt(MaximumCourant).
+        // The fastest wave the grid carries stably at this step length: c dt sqrt(1/dx^2 + 1/dz^2) =
+        // sqrt(MaximumCourant).
         public static float MaximumWaveSpeed(float stepLength, Vector2 cell)
         {
             if (!(stepLength > 0f) || !(cell.x > 0f) || !(cell.y > 0f)) return 0f;
@@ -81,7 +83,8 @@ namespace SailingPlus.ARWater
             return (float)(Math.Sqrt(MaximumCourant) / (stepLength * inverse));
         }
 
-        // Clamped to stability (wave speed, damping >= 0, edge loss in [0, MaximumEdgeLoss]); non-finite input counts as 0.
+        // Clamped to stability (wave speed, damping >= 0, edge loss in [0, MaximumEdgeLoss]); non-finite input counts
+        // as 0.
         public static RippleCoefficients Coefficients(float waveSpeed, float dampingRate, float edgeLoss, float stepLength, Vector2 cell)
         {
             float speed = Mathf.Clamp(Finite.Or(waveSpeed, 0f), 0f, MaximumWaveSpeed(stepLength, cell));
@@ -105,7 +108,8 @@ namespace SailingPlus.ARWater
         // Whether a cell lies on the grid's outer ring (ARWaterRippleIsEdge).
         public static bool IsEdge(int x, int y, int width, int height) => x <= 0 || y <= 0 || x >= width - 1 || y >= height - 1;
 
-        // A cos^2 bump (no kink for the Laplacian to ring on), as ARWaterRippleSourceWeight; centre and radius in cells.
+        // A cos^2 bump (no kink for the Laplacian to ring on), as ARWaterRippleSourceWeight; centre and radius in
+        // cells.
         public static float SourceWeight(float cellX, float cellY, float centreX, float centreY, float radius)
         {
             float dx = cellX - centreX, dy = cellY - centreY;
@@ -136,7 +140,8 @@ namespace SailingPlus.ARWater
             }
         }
 
-        // Added to now and a step ago alike: it displaces the surface without a velocity (a drop's ring starts at rest).
+        // Added to now and a step ago alike: it displaces the surface without a velocity (a drop's ring starts at
+        // rest).
         public static void AddSource(float[] current, float[] previous, int width, int height, Vector4 source)
         {
             for (int y = 0; y < height; y++)

@@ -30,7 +30,6 @@ namespace SailingPlus.ARWater
         /// <summary>The simulation texture's format on this device (a half-float RGBA format).</summary>
         public GraphicsFormat textureFormat => _format;
 
-
         /// <summary>
         /// The coefficients of the last step, after the stability clamp (effective wave speed included).
         /// </summary>

@@ -40,7 +40,6 @@ namespace SailingPlus.ARWater
         /// <summary>The most <see cref="subSteps"/>.</summary>
         public const int MaximumSubSteps = 8;
 
-
         /// <summary>
         /// The simulation shader, the package's Shaders/WaterRipples.shader (Hidden/Sailing+/AR Water/Ripples). A
         /// reference, so that player builds keep it; nothing looks it up by name.

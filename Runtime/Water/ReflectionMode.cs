@@ -1,6 +1,8 @@
 namespace SailingPlus.ARWater
 {
-    /// <summary>How the water reflects (matches the shader's <c>[KeywordEnum(Off, Planar, Analytic)] _Reflection</c>).</summary>
+    /// <summary>
+    /// How the water reflects (matches the shader's <c>[KeywordEnum(Off, Planar, Analytic)] _Reflection</c>).
+    /// </summary>
     public enum ReflectionMode
     {
         /// <summary>No reflection.</summary>

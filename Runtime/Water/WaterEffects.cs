@@ -97,7 +97,8 @@ namespace SailingPlus.ARWater
             if ((problems & WaterProblems.Fatal) != 0)
                 return default;
 
-            // Flow and normals come from these two maps; without them the distortion would sample the shader's flat defaults.
+            // Flow and normals come from these two maps; without them the distortion would sample the shader's flat
+            // defaults.
             if ((problems & (WaterProblems.MissingFlowMap | WaterProblems.MissingNormalMap)) != 0)
                 effects.distortion = false;
             // The planar tier needs URP (RenderSingleCamera) and a PlanarReflection; the analytic one only the shader.

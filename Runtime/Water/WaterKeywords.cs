@@ -29,7 +29,8 @@ namespace SailingPlus.ARWater
             this.caustics = caustics;
         }
 
-        // Refraction follows the camera's source, the depth tier and leak test URP's depth texture, the caustics the refraction.
+        // Refraction follows the camera's source, the depth tier and leak test URP's depth texture, the caustics the
+        // refraction.
         public static WaterKeywords For(WaterEffects effects, RefractionSource source, EnvironmentDepthLevel environmentDepth = EnvironmentDepthLevel.None,
             bool depthTexture = false, CausticsTarget causticsTarget = CausticsTarget.Water)
         {

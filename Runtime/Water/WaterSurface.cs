@@ -16,7 +16,9 @@ namespace SailingPlus.ARWater
     {
         #region Public state
 
-        /// <summary>The copy of the water material the water renders with (null while disabled or without a material).</summary>
+        /// <summary>
+        /// The copy of the water material the water renders with (null while disabled or without a material).
+        /// </summary>
         public Material runtimeMaterial => _instance;
 
         /// <summary>The effects that run: the toggles, capped by the quality tier and by what is missing.</summary>
@@ -28,7 +30,9 @@ namespace SailingPlus.ARWater
         /// <summary>What the refraction sampled for the last Game camera that drew the water.</summary>
         public RefractionSource refractionSource => _gameCameraSource;
 
-        /// <summary>The real world's depth the last Game camera drew the water with (None on a phone without depth).</summary>
+        /// <summary>
+        /// The real world's depth the last Game camera drew the water with (None on a phone without depth).
+        /// </summary>
         public EnvironmentDepthLevel environmentDepth => _gameCameraDepth;
 
         /// <summary>True while enabled with a material and a valid plane and size.</summary>
@@ -66,7 +70,10 @@ namespace SailingPlus.ARWater
         // The same as (a, b, c, d) with ax + by + cz + d = 0: the form the reflection math and the shaders take.
         internal bool TryGetPlaneVector(out Vector4 plane) => PlanarReflectionMath.TryMakePlane(center, up, out plane);
 
-        /// <summary>The surface current at a point, for boats that drift with the water (the drift the shader gives the ripples there).</summary>
+        /// <summary>
+        /// The surface current at a point, for boats that drift with the water (the drift the shader gives the ripples
+        /// there).
+        /// </summary>
         /// <param name="worldPosition">A world point; it is projected onto the water along <see cref="up"/>.</param>
         /// <returns>
         /// Metres a second along the water's plane; zero off the water, while it is not ready, without a flow map, or
@@ -94,7 +101,9 @@ namespace SailingPlus.ARWater
             return t.TransformVector(Vector3.right).normalized * current.x + t.TransformVector(Vector3.forward).normalized * current.y;
         }
 
-        /// <summary>The world corners of the water's rectangle: (-x, -z), (-x, +z), (+x, +z), (+x, -z) in its local axes.</summary>
+        /// <summary>
+        /// The world corners of the water's rectangle: (-x, -z), (-x, +z), (+x, +z), (+x, -z) in its local axes.
+        /// </summary>
         /// <param name="c0">The corner at local (-x, -z).</param>
         /// <param name="c1">The corner at local (-x, +z).</param>
         /// <param name="c2">The corner at local (+x, +z).</param>
@@ -109,7 +118,9 @@ namespace SailingPlus.ARWater
             c3 = t.TransformPoint(new Vector3(hx, 0f, -hz));
         }
 
-        /// <summary>Raised every frame after the water pushed its flow phase to its material (CausticsPlane copies it then).</summary>
+        /// <summary>
+        /// Raised every frame after the water pushed its flow phase to its material (CausticsPlane copies it then).
+        /// </summary>
         public event Action<WaterSurface> flowUpdated;
 
         /// <summary>Raised when <see cref="problems"/> changes (the first time in the first LateUpdate).</summary>
@@ -118,9 +129,10 @@ namespace SailingPlus.ARWater
         /// <summary>Raised when <see cref="effects"/> changes: a toggle, the quality tier or a problem.</summary>
         public event Action<WaterSurface> effectsChanged;
 
-        /// <summary>Raised when <see cref="environmentDepth"/> changes, before the Game camera that brought the change renders.</summary>
+        /// <summary>
+        /// Raised when <see cref="environmentDepth"/> changes, before the Game camera that brought the change renders.
+        /// </summary>
         public event Action<WaterSurface> environmentDepthChanged;
-
 
         #endregion
 

@@ -4,7 +4,9 @@ using UnityEngine;
 
 namespace SailingPlus.ARWater
 {
-    /// <summary>What is wrong with a water's inputs (<see cref="WaterSurface.problems"/>); the fatal ones turn every effect off.</summary>
+    /// <summary>
+    /// What is wrong with a water's inputs (<see cref="WaterSurface.problems"/>); the fatal ones turn every effect off.
+    /// </summary>
     [Flags]
     public enum WaterProblems
     {
@@ -24,7 +26,9 @@ namespace SailingPlus.ARWater
         MissingNormalMap = 1 << 5,
         /// <summary>The render pipeline is not URP: the planar reflection falls back to the analytic one.</summary>
         PipelineNotUniversal = 1 << 6,
-        /// <summary>Planar reflection is asked for without an enabled PlanarReflection: the analytic one runs instead.</summary>
+        /// <summary>
+        /// Planar reflection is asked for without an enabled PlanarReflection: the analytic one runs instead.
+        /// </summary>
         MissingPlanarReflection = 1 << 7,
 
         /// <summary>The problems that turn every effect off.</summary>

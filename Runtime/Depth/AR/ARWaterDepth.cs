@@ -17,7 +17,6 @@ namespace SailingPlus.ARWater.AR
         /// <summary>Why the camera renders with less of the real world's depth than the depth tier needs.</summary>
         public WaterDepthProblems problems => _problems;
 
-
         /// <summary>What this camera renders with this frame.</summary>
         public EnvironmentDepthLevel level => _level;
 

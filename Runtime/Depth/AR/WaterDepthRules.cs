@@ -8,10 +8,12 @@ using UnityEngine.XR.ARSubsystems;
 namespace SailingPlus.ARWater.AR
 {
     /// <summary>
-    /// Why a camera renders with less of the real world's depth than the depth tier needs (Tools~/DESIGN.md, "Depth
-    /// tier"). The first group keeps the depth out of the depth buffer (level None: the water renders as the paper's);
-    /// the second keeps it out of URP's depth texture (level DepthBuffer: real objects still hide the water).
+    /// Why a camera renders the water with less of the real world's depth than the full depth tier (<see
+    /// cref="ARWaterDepth.problems"/>).
     /// </summary>
+    // The first group keeps depth out of the depth buffer (level None), the second out of URP's depth texture
+    // (DepthBuffer).
+
     [Flags]
     public enum WaterDepthProblems
     {
@@ -109,7 +111,8 @@ namespace SailingPlus.ARWater.AR
         public bool msaa;
     }
 
-    // The depth tier's decision (ARWaterDepth), pure; how AR Foundation 6.0.8 / ARCore 6.0.7 / URP 17.0.4 get the real world's
+    // The depth tier's decision (ARWaterDepth), pure; how AR Foundation 6.0.8 / ARCore 6.0.7 / URP 17.0.4 get the real
+    // world's
     // depth into the depth buffer and URP's depth texture: Tools~/DESIGN.md ("WaterDepthRules").
     internal static class WaterDepthRules
     {
@@ -119,7 +122,8 @@ namespace SailingPlus.ARWater.AR
             if (!s.hasOcclusionManager) problems |= WaterDepthProblems.NoOcclusionManager;
             else if (s.occlusionManagerElsewhere) problems |= WaterDepthProblems.OcclusionManagerElsewhere;
             else if (!s.occlusionManagerEnabled) problems |= WaterDepthProblems.OcclusionManagerDisabled;
-            // A phone without (known) depth reads Disabled whatever is requested (AROcclusionManager.requestedEnvironmentDepthMode, 6.0.8).
+            // A phone without (known) depth reads Disabled whatever is requested
+            // (AROcclusionManager.requestedEnvironmentDepthMode, 6.0.8).
             else if (s.sessionState == ARSessionState.Unsupported || s.support == Supported.Unsupported) problems |= WaterDepthProblems.Unsupported;
             else if (s.support != Supported.Supported) problems |= WaterDepthProblems.SupportUnknown;
             else if (s.requestedMode == EnvironmentDepthMode.Disabled) problems |= WaterDepthProblems.NotRequested;
@@ -140,7 +144,8 @@ namespace SailingPlus.ARWater.AR
             return problems;
         }
 
-        // The setup as a phone with depth would run it (the setup checker): only the setup's problems, never the device's.
+        // The setup as a phone with depth would run it (the setup checker): only the setup's problems, never the
+        // device's.
         public static WaterDepthInputs OnAPhoneWithDepth(WaterDepthInputs setup, CameraBackgroundRenderingMode requestedRenderMode)
         {
             setup.sessionState = ARSessionState.SessionTracking;
@@ -152,7 +157,8 @@ namespace SailingPlus.ARWater.AR
             return setup;
         }
 
-        // A depth prepass holds only virtual objects; any active SSAO forces one (URP 17.0.4 UniversalRendererRenderGraph.RequireDepthPrepass).
+        // A depth prepass holds only virtual objects; any active SSAO forces one (URP 17.0.4
+        // UniversalRendererRenderGraph.RequireDepthPrepass).
         public static bool PrepassFeature(List<ScriptableRendererFeature> features)
         {
             if (features == null) return false;
@@ -178,7 +184,8 @@ namespace SailingPlus.ARWater.AR
             return Level(problems) == EnvironmentDepthLevel.DepthBuffer;
         }
 
-        // The first missing piece, in order: occlusion manager and device depth, camera background, depth texture setup.
+        // The first missing piece, in order: occlusion manager and device depth, camera background, depth texture
+        // setup.
         public static WaterDepthProblems Relevant(WaterDepthProblems problems)
         {
             const WaterDepthProblems occlusion = WaterDepthProblems.NoDepth & ~WaterDepthProblems.NoCameraBackground;
@@ -227,7 +234,8 @@ namespace SailingPlus.ARWater.AR
         }
     }
 
-    // Tells once per change, not while the session starts with transient problems only (Tools~/DESIGN.md); no allocation.
+    // Tells once per change, not while the session starts with transient problems only (Tools~/DESIGN.md); no
+    // allocation.
     internal struct WaterDepthReporting
     {
         // ARCore reports depth support once its session runs, and the first depth image a few frames later.

@@ -13,7 +13,8 @@ namespace SailingPlus.ARWater.AR
     /// plane, the analytic reflection and the refraction without URP's opaque texture.
     /// </summary>
     // The recipe is AR Foundation 6.0.8's own: image-capture.md "Access images via GPU" (CpuImageSamples.cs, GPU_Blit),
-    // after the camera subsystem's before-background-render event (AddBeforeBackgroundRenderHandler). Details: components.md.
+    // after the camera subsystem's before-background-render event (AddBeforeBackgroundRenderHandler). Details:
+    // components.md.
     [DisallowMultipleComponent]
     [RequireComponent(typeof(Camera), typeof(ARCameraBackground))]
     [AddComponentMenu("Sailing+/AR Water/AR Camera Feed")]
@@ -22,9 +23,10 @@ namespace SailingPlus.ARWater.AR
         /// <summary>The copy (null until the first frame was copied, and while disabled).</summary>
         public RenderTexture texture => _texture;
 
-        /// <summary>What keeps the camera image from being copied (<see cref="CameraFeedProblems.None"/> when nothing does).</summary>
+        /// <summary>
+        /// What keeps the camera image from being copied (<see cref="CameraFeedProblems.None"/> when nothing does).
+        /// </summary>
         public CameraFeedProblems problems => _problems;
-
 
         /// <summary>Whether this frame's image was copied.</summary>
         public bool isCopying => _copying;
@@ -71,7 +73,8 @@ namespace SailingPlus.ARWater.AR
             _background = GetComponent<ARCameraBackground>();
             _manager = GetComponent<ARCameraManager>();
             _command ??= new CommandBuffer { name = "Sailing+ AR Water camera feed copy" };
-            // After ARCameraBackground set this frame's textures (Update), before the first camera's reflection needs the copy.
+            // After ARCameraBackground set this frame's textures (Update), before the first camera's reflection needs
+            // the copy.
             _onBeforeRender ??= OnBeforeRender;
             Application.onBeforeRender += _onBeforeRender;
             _onFrameReceived ??= OnFrameReceived;
