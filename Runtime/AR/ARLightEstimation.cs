@@ -5,30 +5,33 @@ using UnityEngine.XR.ARFoundation;
 
 namespace SailingPlus.ARWater.AR
 {
-    // Drives the scene's directional light (URP's main light: the boats' light, the water's glint, the caustics'
-    // tint) and its ambient probe from AR Foundation's light estimate, where the device has one, and leaves the scene
-    // as authored where it has none. On the AR camera, next to its ARCameraManager, which must request the light
-    // estimation (for ARCore: Main Light Direction + Main Light Intensity + Ambient Spherical Harmonics, its
-    // Environmental HDR mode; or Ambient Intensity + Ambient Color).
-    //
-    // ARCameraManager.frameReceived hands over each frame's estimate (merged into the target: a value missing from a
-    // frame keeps its last one); Update smooths towards it with Time.deltaTime (LightEstimateMapping.Step) and writes
-    // only the fields the device estimates. Disabling puts back the light's and the ambient probe's values from before.
-    // No managed allocation per frame: the event argument is a struct, its optional values are read as nullables
-    // without boxing, and the delegate is made once.
+    /// <summary>
+    /// Makes the scene's directional light and ambient probe follow AR Foundation's light estimate where the device has
+    /// one, and leaves them as authored where it has none.
+    /// </summary>
     [DisallowMultipleComponent]
     [AddComponentMenu("Sailing+/AR Water/AR Light Estimation")]
     public sealed partial class ARLightEstimation : MonoBehaviour
     {
+        /// <summary>
+        /// What keeps the estimate from reaching the light (<see cref="LightEstimationProblems.None"/> when nothing
+        /// does).
+        /// </summary>
         public LightEstimationProblems problems => _problems;
 
-        // The ARCameraManager and light in use (the assigned ones, else this GameObject's manager and the sun).
+        /// <summary>The ARCameraManager in use (the assigned one, else this GameObject's).</summary>
         public ARCameraManager boundCameraManager => _manager;
+
+        /// <summary>The light in use (the assigned one, else the sun).</summary>
         public Light boundLight => _light;
 
-        // The smoothed estimate being applied, and the fields the last frame provided.
+        /// <summary>The smoothed estimate being applied.</summary>
         public LightEstimate estimate => _current;
+
+        /// <summary>The fields the last frame provided.</summary>
         public LightEstimateFields lastFrameFields => _lastFrameFields;
+
+        /// <summary>The camera frames received since the component was enabled.</summary>
         public int framesReceived => _frames;
 
         ARCameraManager _manager;
@@ -90,7 +93,7 @@ namespace SailingPlus.ARWater.AR
         void OnFrameReceived(ARCameraFrameEventArgs args)
         {
             _frames++;
-            _lastFrameFields = LightEstimateMapping.Merge(ref _target, args.lightEstimation, _intensityMultiplier);
+            _lastFrameFields = EstimatedLight.Merge(ref _target, args.lightEstimation, _intensityMultiplier);
         }
 
         void Update()
@@ -103,15 +106,15 @@ namespace SailingPlus.ARWater.AR
             if (_report.Changed((int)_problems))
                 _report.Report((int)_problems, LightEstimationRules.Describe(_problems, requested, current), this, LightEstimationRules.IsWarning(_problems));
 
-            _current = LightEstimateMapping.Step(_current, _target, LightEstimateMapping.SmoothingFactor(Time.deltaTime, _smoothingTime));
-            LightEstimateFields wanted = _current.fields & LightEstimateMapping.Enabled(_applyDirection, _applyIntensity, _applyColor, _applyAmbientProbe);
+            _current = EstimatedLight.Step(_current, _target, EstimatedLight.SmoothingFactor(Time.deltaTime, _smoothingTime));
+            LightEstimateFields wanted = _current.fields & EstimatedLight.Enabled(_applyDirection, _applyIntensity, _applyColor, _applyAmbientProbe);
 
             // A part switched off while running gets its authored value back.
             Release(_applied & ~wanted);
             if (hasLight)
             {
                 LightEstimateFields lightFields = wanted & ~LightEstimateFields.AmbientProbe;
-                Write(_light, LightEstimateMapping.Apply(_original, _current), lightFields);
+                Write(_light, EstimatedLight.Apply(_original, _current), lightFields);
                 _applied = (_applied & ~LightEstimateFields.AmbientProbe) | lightFields;
             }
             if ((wanted & LightEstimateFields.AmbientProbe) != 0) WriteProbe(_current.ambientProbe);

@@ -2,35 +2,50 @@ using System;
 
 namespace SailingPlus.ARWater
 {
-    // What the governor does after a frame.
+    /// <summary>What the quality governor did after a frame.</summary>
     public enum GovernorAction
     {
+        /// <summary>Kept the tier.</summary>
         Hold = 0,
+        /// <summary>Stepped the tier down: frames ran over budget.</summary>
         StepDown = 1,
+        /// <summary>Stepped the tier up: there was headroom.</summary>
         StepUp = 2,
     }
 
-    // The governor's thresholds, in frames and milliseconds (WaterQualityGovernor's fields, sanitised by Sanitize).
+    /// <summary>The quality governor's thresholds, in frames and milliseconds (its inspector fields).</summary>
     public struct GovernorSettings
     {
-        // The frame time to keep: 33.3 ms for the AR camera's 30 fps.
+        /// <summary>The frame time to keep: 33.3 ms for the AR camera's 30 fps.</summary>
         public float budgetMs;
-        // Step down when the window's median exceeds budget * (1 + overBudget): a capped frame jitters around the budget.
+        /// <summary>
+        /// Step down when the window's median exceeds budget * (1 + overBudget): a capped frame jitters around the
+        /// budget.
+        /// </summary>
         public float overBudget;
-        // Step up only when the median is below budget * headroom: the band between is where nothing changes.
+        /// <summary>
+        /// Step up only when the median is below budget * headroom: the band between is where nothing changes.
+        /// </summary>
         public float headroom;
-        // Frames whose median decides; the window restarts at every change, so a tier is judged on its own frames.
+        /// <summary>
+        /// Frames whose median decides; the window restarts at every change, so a tier is judged on its own frames.
+        /// </summary>
         public int windowFrames;
-        // Frames in a tier before stepping up (doubled for each failed try of the tier above).
+        /// <summary>Frames in a tier before stepping up (doubled for each failed try of the tier above).</summary>
         public int upHoldFrames;
-        // A step down within this many frames of a step up marks that step up as failed.
+        /// <summary>A step down within this many frames of a step up marks that step up as failed.</summary>
         public int probationFrames;
 
+        /// <summary>The default budget: 33.3 ms, the AR camera's 30 fps.</summary>
         public const float DefaultBudgetMs = 1000f / 30f;
+        /// <summary>The most times the hold before a step up doubles (16 times the Up Hold Frames).</summary>
         public const int MaximumBackoff = 4;
+        /// <summary>The longest window, frames.</summary>
         public const int MaximumWindowFrames = 600;
 
+        /// <summary>The governor's defaults (the component's).</summary>
         public static GovernorSettings Default => new GovernorSettings
+
         {
             budgetMs = DefaultBudgetMs,
             overBudget = 0.05f,
@@ -64,8 +79,7 @@ namespace SailingPlus.ARWater
         public static WaterQuality Clamp(WaterQuality tier)
             => tier < WaterQuality.Low ? WaterQuality.Low : tier > WaterQuality.High ? WaterQuality.High : tier;
 
-        // Out-of-range or non-finite settings replaced by the defaults' (budget) or clamped (the rest); the
-        // problem, if any, for a one-time message.
+        // Bad settings take the default budget or are clamped; the problem, if any, for a one-time message.
         public static GovernorSettings Sanitize(GovernorSettings s, out string problem)
         {
             GovernorSettings d = GovernorSettings.Default;
@@ -86,10 +100,9 @@ namespace SailingPlus.ARWater
         static float Finite(float v, float fallback, float min, float max)
             => float.IsNaN(v) || float.IsInfinity(v) ? fallback : Math.Max(min, Math.Min(max, v));
 
-        // One frame's cost in ms. With FrameTimingManager's figures: the busiest of the main thread (less its wait for
-        // present), the render thread and the GPU; the pipelined frame keeps the budget while each does, and unlike the
-        // frame interval this shows headroom under the camera's 30 fps cap. Without them: the frame interval
-        // (unscaledDeltaTime), which shows overload but, capped, never headroom. NaN for nothing usable.
+        // The busiest of main thread, render thread and GPU (FrameTimingManager) shows headroom under the 30 fps cap;
+        // the frame
+        // interval shows only overload. NaN for nothing usable.
         public static float FrameCostMs(bool hasTimings, double mainThreadMs, double presentWaitMs, double renderThreadMs,
             double gpuMs, float unscaledDeltaTime)
         {
@@ -104,13 +117,13 @@ namespace SailingPlus.ARWater
 
         static bool Usable(double ms) => ms > 0.0 && !double.IsInfinity(ms);
 
-        // The median of the first count values, sorted into scratch (at least count long): no allocation.
-        // NaN when count is 0.
+        // NaN when count is 0; no allocation.
         public static float Median(float[] values, int count, float[] scratch)
         {
             if (count <= 0) return float.NaN;
             Array.Copy(values, scratch, count);
-            // Insertion sort: windows are tens of frames, and it allocates nothing (Array.Sort may box comparers on Mono).
+            // Insertion sort: windows are tens of frames, and it allocates nothing (Array.Sort may box comparers on
+            // Mono).
             for (int i = 1; i < count; i++)
             {
                 float v = scratch[i];
@@ -133,8 +146,7 @@ namespace SailingPlus.ARWater
             return s.upHoldFrames << failures;
         }
 
-        // The decision after a frame: `median` over `windowCount` frames of the current tier; `ceiling` the tier the user
-        // chose (never exceeded).
+        // The decision after a frame, never above ceiling (the tier the user chose).
         public static GovernorAction Decide(GovernorSettings s, GovernorState state, WaterQuality ceiling, float median, int windowCount)
         {
             if (windowCount < s.windowFrames || float.IsNaN(median)) return GovernorAction.Hold;

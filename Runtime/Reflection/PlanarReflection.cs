@@ -7,9 +7,10 @@ using UnityEngine.Rendering.Universal;
 
 namespace SailingPlus.ARWater
 {
-    // The paper's planar reflection (section 3.2.1) for one water. Before each Game (and Scene view) camera
-    // renders, a hidden camera that this instance owns renders the boats and the background plane mirrored
-    // about the water, with the water as its near plane, into a texture the water material samples.
+    /// <summary>
+    /// The paper's planar reflection: a hidden camera renders the boats and the background plane mirrored about the
+    /// water into a texture the water samples.
+    /// </summary>
     [DisallowMultipleComponent]
     [RequireComponent(typeof(WaterSurface))]
     [AddComponentMenu("Sailing+/AR Water/Planar Reflection")]
@@ -17,42 +18,50 @@ namespace SailingPlus.ARWater
     {
         #region Public state
 
-        // The hidden camera of this instance (null until the first reflection is rendered).
+        /// <summary>The hidden camera of this instance (null until the first reflection is rendered).</summary>
         public Camera reflectionCamera => _camera;
 
+        /// <summary>The water this reflection belongs to (on the same GameObject).</summary>
         public WaterSurface water => _water;
 
-        // The background plane's layer, always drawn by the reflection (set by BackgroundPlane; -1: none).
+        /// <summary>
+        /// The background plane's layer, always drawn by the reflection (set by BackgroundPlane; -1: none).
+        /// </summary>
         public int backgroundLayer
         {
             get => _backgroundLayer;
             set => _backgroundLayer = LayerRules.IsLayer(value) ? value : LayerRules.NoLayer;
         }
 
-        // Smallest width and height of the background plane (set by BackgroundPlane from its minimumSize, so
-        // that the analytic tier maps the camera image onto the rectangle the planar tier's quad covers).
+        /// <summary>
+        /// The background plane's smallest width and height, set by BackgroundPlane, so the analytic tier matches it.
+        /// </summary>
         public float backgroundMinimumSize
         {
             get => _backgroundMinimumSize;
-            set => _backgroundMinimumSize = WaterValidation.IsFinite(value) ? Mathf.Max(0f, value) : DefaultBackgroundMinimumSize;
+            set => _backgroundMinimumSize = Finite.Is(value) ? Mathf.Max(0f, value) : DefaultBackgroundMinimumSize;
         }
 
-        // BackgroundPlane's default minimumSize (its field's initializer, 1f): what the analytic tier uses while no
-        // BackgroundPlane says otherwise.
+        /// <summary>
+        /// The <see cref="backgroundMinimumSize"/> used while no BackgroundPlane sets one (BackgroundPlane's default).
+        /// </summary>
         public const float DefaultBackgroundMinimumSize = 1f;
 
-        // What the last candidate camera got (for the inspector).
+        /// <summary>What the last candidate camera got (for the inspector).</summary>
         public ReflectionDecision lastDecision => _lastDecision;
 
-        // The texture format reflections render into on this device.
+        /// <summary>The texture format reflections render into on this device.</summary>
         public GraphicsFormat textureFormat => _format;
 
-        // Raised right before the reflection renders for a camera, with that camera and the background
-        // plane's pose for it: BackgroundPlane moves its plane here, so the plane faces the very camera
-        // (and AR pose) the reflection is rendered for.
+        /// <summary>
+        /// Raised right before the reflection renders for a camera, with that camera and the background plane's pose
+        /// for it.
+        /// </summary>
+        // BackgroundPlane moves its plane here, so the plane faces the very camera (and AR pose) the reflection is for.
+
         public event Action<Camera, Pose> beforeReflectionRender;
 
-        // Whether a camera is any instance's reflection camera.
+        /// <summary>Whether a camera is any instance's reflection camera.</summary>
         public static bool IsReflectionCamera(Camera camera) => s_ReflectionCameras.Contains(camera);
 
         #endregion
@@ -65,7 +74,7 @@ namespace SailingPlus.ARWater
         WaterSurface _water;
         Camera _camera;
         UniversalAdditionalCameraData _cameraData;
-        readonly ReflectionTargets _targets = new ReflectionTargets();
+        readonly ReflectionTexturePool _texturePool = new ReflectionTexturePool();
         GraphicsFormat _format;
         bool _formatDirty = true;
         bool _rendererDirty = true;
@@ -104,7 +113,7 @@ namespace SailingPlus.ARWater
                     _water.runtimeMaterial.SetVector(ShaderIDs.ReflectionUVTransform, ReflectionViewport.Whole);
                 }
             }
-            _targets.ReleaseAll();
+            _texturePool.ReleaseAll();
             ReleaseCamera();
             _matrixReport.Reset();
             _matrixFailedCamera = null;
@@ -122,8 +131,8 @@ namespace SailingPlus.ARWater
             if (_water == null || !_water.isReady) return;
             CameraType type = camera.cameraType;
             if (type == CameraType.SceneView && !_reflectInSceneView) return;
-            // URP renders our camera with RenderSingleCamera, which raises no beginCameraRendering; the check
-            // keeps a user's or another package's render of it (or of another water's camera) from recursing.
+            // RenderSingleCamera raises no beginCameraRendering; this keeps another render of a reflection camera from
+            // recursing.
             bool isReflection = IsReflectionCamera(camera);
             bool drawsWater = LayerRules.Contains(camera.cullingMask, _water.layer);
             if (!ReflectionRules.IsCandidate(type, isReflection, drawsWater)) return;
@@ -131,7 +140,7 @@ namespace SailingPlus.ARWater
             // The camera's own matrices: on a phone they carry this frame's AR pose and the off-centre AR projection.
             Matrix4x4 view = camera.worldToCameraMatrix;
             Matrix4x4 projection = camera.projectionMatrix;
-            bool matricesValid = WaterValidation.IsFinite(view) && WaterValidation.IsFinite(projection);
+            bool matricesValid = Finite.Is(view) && Finite.Is(projection);
 
             bool hasPlane = _water.TryGetPlaneVector(out Vector4 plane);
             Material material = _water.runtimeMaterial;
@@ -140,10 +149,8 @@ namespace SailingPlus.ARWater
             {
                 float radius = BackgroundOrbit.Radius(_backgroundRadius, _water.worldSize);
                 background = BackgroundOrbit.PlanePose(_water.center, _water.up, radius, _backgroundHeight, ReflectionRules.CameraRotation(view));
-                // The analytic tier's plane and the camera image's layout on it: the rectangle BackgroundPlane's quad
-                // covers for this camera, so both tiers reflect the same picture. Harmless under the other tiers
-                // (the shader only reads them there). Without a water plane TryGetPlane left it zero: the camera's own view.
-                // On this water's material, not global: each water has its own plane, and this camera renders next.
+                // The analytic tier's plane and image layout, as the BackgroundPlane's quad; per material, as each
+                // water has its own.
                 Vector2 backgroundSize = BackgroundOrbit.ReflectedPlaneSize(background, view, projection, plane, _backgroundMinimumSize);
                 BackgroundOrbit.PlaneUVMapping(background, backgroundSize, out Vector4 u, out Vector4 v);
                 material.SetVector(ShaderIDs.BackgroundPlane, BackgroundOrbit.AnalyticPlane(background));
@@ -162,8 +169,8 @@ namespace SailingPlus.ARWater
                 _water.GetCorners(out Vector3 c0, out Vector3 c1, out Vector3 c2, out Vector3 c3);
                 Matrix4x4 viewProjection = projection * view;
                 inView = ReflectionRules.IsInView(viewProjection, c0, c1, c2, c3);
-                // The water looks the reflection up at its screen UV offset by up to the distortion: all it can read.
-                // No bounds (a sliver the clipper drops) leaves Rect.zero, which renders the whole texture.
+                // The water reads its screen UV offset by up to the distortion; no bounds (Rect.zero) renders the whole
+                // texture.
                 if (inView) ScreenBounds.TryCompute(viewProjection, c0, c1, c2, c3, Mathf.Abs(material.GetFloat(ShaderIDs.ReflectionDistortion)), out bounds);
             }
 
@@ -197,8 +204,8 @@ namespace SailingPlus.ARWater
             if (LayerRules.IsLayer(_backgroundLayer)) CameraFeedDemand.Report(Time.frameCount, CameraFeedReaders.BackgroundPlane, scale);
             UpdateFormat();
             // Only the part of the full texture the water reads is rendered, into a texture of that size.
-            RectInt part = ReflectionViewport.Choose(bounds, size, _targets.SizeFor(camera));
-            RenderTexture target = _targets.Acquire(camera, part.size, _format, Time.frameCount);
+            RectInt part = ReflectionViewport.Choose(bounds, size, _texturePool.SizeFor(camera));
+            RenderTexture target = _texturePool.Acquire(camera, part.size, _format, Time.frameCount);
 
             Camera mirror = EnsureCamera();
             UpdateRenderer();
@@ -221,18 +228,17 @@ namespace SailingPlus.ARWater
 
         static void Render(ScriptableRenderContext context, Camera mirror)
         {
-            // The mirror flips the winding of every triangle; fog is computed from the oblique projection's
-            // depth, which is wrong after the near plane moved to the water. Both are restored as they were.
+            // Mirrored winding, and fog from the oblique depth would be wrong: both are restored afterwards.
             bool invertCulling = GL.invertCulling;
             bool fog = RenderSettings.fog;
             GL.invertCulling = !invertCulling;
             RenderSettings.fog = false;
             try
             {
-                // Obsolete in URP 17 in favour of RenderPipeline.SubmitRenderRequest, but that one cannot be
-                // used here: called from inside beginCameraRendering it fails with "Recursive rendering is not
-                // supported in SRP" (Unity-Technologies/BoatAttack issue #206). RenderSingleCamera renders into
-                // the same context, before the camera, and reads our UniversalAdditionalCameraData (Game camera).
+                // Obsolete in URP 17, but SubmitRenderRequest inside beginCameraRendering fails with "Recursive
+                // rendering is not
+                // supported in SRP" (Unity-Technologies/BoatAttack issue #206); this renders before the camera, in its
+                // context.
 #pragma warning disable CS0618
                 UniversalRenderPipeline.RenderSingleCamera(context, mirror);
 #pragma warning restore CS0618

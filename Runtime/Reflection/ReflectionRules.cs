@@ -2,18 +2,23 @@ using UnityEngine;
 
 namespace SailingPlus.ARWater
 {
-    // What PlanarReflection does for a camera that is about to render.
+    /// <summary>What PlanarReflection does for a camera that is about to render.</summary>
     public enum ReflectionDecision
     {
-        // Not a camera to reflect for (preview, reflection, our own camera, or it does not draw the water): leave it alone.
+        /// <summary>
+        /// Not a camera to reflect for (preview, reflection, our own camera, or it does not draw the water): leave it
+        /// alone.
+        /// </summary>
         Ignore = 0,
-        // Render the reflection for this camera.
+        /// <summary>Render the reflection for this camera.</summary>
         Render = 1,
-        // The camera is on or below the water: nothing to reflect; bind a black reflection.
+        /// <summary>The camera is on or below the water: nothing to reflect; bind a black reflection.</summary>
         SkipBelowWater = 2,
-        // The water is outside the camera's view: bind a black reflection, render nothing.
+        /// <summary>The water is outside the camera's view: bind a black reflection, render nothing.</summary>
         SkipOutOfView = 3,
-        // The camera's matrices (or the ones derived from them) are not finite: bind a black reflection.
+        /// <summary>
+        /// The camera's matrices (or the ones derived from them) are not finite: bind a black reflection.
+        /// </summary>
         SkipInvalidMatrices = 4,
     }
 
@@ -34,15 +39,13 @@ namespace SailingPlus.ARWater
             bool matricesValid, float cameraHeightAboveWater, bool waterInView)
         {
             if (!IsCandidate(type, isReflectionCamera, drawsWaterLayer)) return ReflectionDecision.Ignore;
-            if (!matricesValid || !WaterValidation.IsFinite(cameraHeightAboveWater)) return ReflectionDecision.SkipInvalidMatrices;
+            if (!matricesValid || !Finite.Is(cameraHeightAboveWater)) return ReflectionDecision.SkipInvalidMatrices;
             if (cameraHeightAboveWater <= MinimumHeight) return ReflectionDecision.SkipBelowWater;
             if (!waterInView) return ReflectionDecision.SkipOutOfView;
             return ReflectionDecision.Render;
         }
 
-        // The value PlanarReflection's matrix warning reports for a decision, or -1 to leave the report as it is:
-        // 1 when the matrices failed; 0 (no message) when the camera that failed renders again, so its next failure
-        // logs once more. Another camera rendering fine does not re-arm it, or one bad camera would log every frame.
+        // Re-armed only when the failed camera renders again, or one bad camera would log every frame.
         public static int MatrixReportValue(ReflectionDecision decision, bool isFailedCamera)
         {
             if (decision == ReflectionDecision.SkipInvalidMatrices) return 1;

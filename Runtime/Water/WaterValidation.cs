@@ -4,20 +4,34 @@ using UnityEngine;
 
 namespace SailingPlus.ARWater
 {
-    // What is wrong with a WaterSurface's inputs. Fatal ones switch every effect off.
+    /// <summary>
+    /// What is wrong with a water's inputs (<see cref="WaterSurface.problems"/>); the fatal ones turn every effect off.
+    /// </summary>
     [Flags]
     public enum WaterProblems
     {
+        /// <summary>Nothing is wrong.</summary>
         None = 0,
+        /// <summary>No water material on the component or its MeshRenderer (fatal).</summary>
         MissingMaterial = 1 << 0,
+        /// <summary>The size is zero, negative or not finite (fatal).</summary>
         ZeroSize = 1 << 1,
+        /// <summary>The transform's position or rotation is not finite (fatal).</summary>
         InvalidTransform = 1 << 2,
+        /// <summary>The water is not level: caustics are off (they model the sun straight above).</summary>
         NotHorizontal = 1 << 3,
+        /// <summary>The material has no flow map: distortion is off.</summary>
         MissingFlowMap = 1 << 4,
+        /// <summary>The material has no normal map: distortion is off.</summary>
         MissingNormalMap = 1 << 5,
+        /// <summary>The render pipeline is not URP: the planar reflection falls back to the analytic one.</summary>
         PipelineNotUniversal = 1 << 6,
+        /// <summary>
+        /// Planar reflection is asked for without an enabled PlanarReflection: the analytic one runs instead.
+        /// </summary>
         MissingPlanarReflection = 1 << 7,
 
+        /// <summary>The problems that turn every effect off.</summary>
         Fatal = MissingMaterial | ZeroSize | InvalidTransform,
     }
 
@@ -26,15 +40,7 @@ namespace SailingPlus.ARWater
         // A water tilted more than this from world up is "not horizontal" (caustics assume a level ground).
         public const float HorizontalToleranceDegrees = 3f;
 
-        public static bool IsFinite(float value) => Finite.Is(value);
-
-        public static bool IsFinite(Vector3 v) => Finite.Is(v);
-
-        public static bool IsFinite(Vector4 v) => Finite.Is(v);
-
-        public static bool IsFinite(Matrix4x4 m) => Finite.Is(m);
-
-        public static bool IsValidSize(Vector2 size) => IsFinite(size.x) && IsFinite(size.y) && size.x > 0f && size.y > 0f;
+        public static bool IsValidSize(Vector2 size) => Finite.Is(size.x) && Finite.Is(size.y) && size.x > 0f && size.y > 0f;
 
         // A missing PlanarReflection is a problem only where the water would render the planar tier: the toggle
         // asks for Planar and the quality tier allows it (WaterEffects.TierReflection).
@@ -50,8 +56,8 @@ namespace SailingPlus.ARWater
                 if (!hasNormalMap) problems |= WaterProblems.MissingNormalMap;
             }
             if (!IsValidSize(size)) problems |= WaterProblems.ZeroSize;
-            float upLength = IsFinite(up) ? up.magnitude : 0f;
-            if (!IsFinite(position) || upLength < 1e-6f) problems |= WaterProblems.InvalidTransform;
+            float upLength = Finite.Is(up) ? up.magnitude : 0f;
+            if (!Finite.Is(position) || upLength < 1e-6f) problems |= WaterProblems.InvalidTransform;
             else if (!PlanarReflectionMath.IsHorizontal(up, HorizontalToleranceDegrees)) problems |= WaterProblems.NotHorizontal;
             if (!universalPipeline) problems |= WaterProblems.PipelineNotUniversal;
             if (!hasPlanarReflection && WaterEffects.TierReflection(quality, reflection) == ReflectionMode.Planar)
