@@ -1,13 +1,9 @@
-using System.Collections.Generic;
 using System.Linq;
 using NUnit.Framework;
 using SailingPlus.ARWater.Samples.ARWaterDemo;
 using SailingPlus.ARWater.Tools.Emulation;
 using UnityEngine;
-using UnityEngine.Emulation;
 using UnityEngine.InputSystem.EnhancedTouch;
-using UnityEngine.Rendering;
-using UnityEngine.Rendering.Universal;
 using UnityEngine.XR.ARFoundation;
 
 namespace SailingPlus.ARWater.Tools.Tests.Sample
@@ -17,8 +13,7 @@ namespace SailingPlus.ARWater.Tools.Tests.Sample
     [NonParallelizable]
     public class SamplePlanesTests
     {
-        const float Step = 1f / 30f;
-        readonly List<(LogType type, string message)> _logs = new List<(LogType, string)>();
+        SampleScene _sample;
         GameObject _water;
         TapToPlace _tap;
         ARPlaneManager _planes;
@@ -27,45 +22,18 @@ namespace SailingPlus.ARWater.Tools.Tests.Sample
         [SetUp]
         public void SetUp()
         {
-            Engine.Reset();
-            PlayModeEntry.Enter();
-            _logs.Clear();
-            Logging.written += Record;
-            ARSimulation.supported = true;
-            ARSimulation.AddHorizontalSurface("Floor", new Vector3(0f, -1.4f, 0f), new Vector2(20f, 20f));
-            AssetLoader loader = EmulatedPackage.NewLoader();
-            GraphicsSettings.defaultRenderPipeline = loader.LoadAsset<UniversalRenderPipelineAsset>("Samples~/ARWaterDemo/Settings/ARWaterDemo_URP.asset");
-            AssetLoader.LoadedScene scene = loader.LoadScene("Samples~/ARWaterDemo/Scenes/ARWaterDemo.unity");
+            _sample = new SampleScene();
+            AssetLoader.LoadedScene scene = _sample.Scene;
             _water = scene.Find("AR Water");
             _tap = Object.FindAnyObjectByType<TapToPlace>();
             _planes = Object.FindAnyObjectByType<ARPlaneManager>();
             // Below the effects panel (which covers the middle of the screen while expanded).
             _centre = new Vector2(Screen.width * 0.5f, Screen.height * 0.3f);
-            Frames(30);
+            SampleScene.Frames(30);
         }
 
         [TearDown]
-        public void TearDown()
-        {
-            Logging.written -= Record;
-            Engine.Reset();
-            Engine.isPlaying = false;
-        }
-
-        void Record(LogType type, string message, Object context) => _logs.Add((type, message));
-
-        static void Frames(int count)
-        {
-            for (int i = 0; i < count; i++) PlayerLoop.Frame(Step);
-        }
-
-        static void Tap(Vector2 at)
-        {
-            SimulatedTouchscreen.BeginTouch(0, at);
-            Frames(2);
-            SimulatedTouchscreen.EndTouch(0, at);
-            Frames(2);
-        }
+        public void TearDown() => _sample.Dispose();
 
         ARPlane Floor()
         {
@@ -94,48 +62,48 @@ namespace SailingPlus.ARWater.Tools.Tests.Sample
         public void PlacingHidesThePlanesAndAHoldShowsThemUntilTheNextTapPlacesTheWaterAgain()
         {
             ARPlane floor = Floor();
-            Tap(_centre);
+            SampleScene.Tap(_centre);
             Assert.That(_tap.isPlaced, Is.True);
             Assert.That(floor.gameObject.activeSelf, Is.False, "hidden once placed");
             Assert.That(_planes.enabled, Is.True, "detection keeps running");
 
             // A tap beside the water still moves it: the raycast hits the hidden plane.
             Vector3 placed = _water.transform.position;
-            Tap(new Vector2(Screen.width * 0.5f, Screen.height * 0.05f));
+            SampleScene.Tap(new Vector2(Screen.width * 0.5f, Screen.height * 0.05f));
             Assert.That(_water.transform.position, Is.Not.EqualTo(placed));
             Assert.That(floor.gameObject.activeSelf, Is.False, "still hidden");
 
             // Touch and hold: the planes show; the water stays where it is until the next tap.
             placed = _water.transform.position;
             SimulatedTouchscreen.BeginTouch(0, _centre);
-            Frames(10);
+            SampleScene.Frames(10);
             Assert.That(_tap.isPlacingAgain, Is.False, "not yet: a third of a second");
-            Frames(12);
+            SampleScene.Frames(12);
             Assert.That(_tap.isPlacingAgain, Is.True, "held for 0.7 s");
             SimulatedTouchscreen.EndTouch(0);
-            Frames(2);
+            SampleScene.Frames(2);
             Assert.That(Shown(floor), Is.True, "shown again to place the water again");
             Assert.That(_water.transform.position, Is.EqualTo(placed), "the hold moved nothing");
-            Tap(_centre);
+            SampleScene.Tap(_centre);
             Assert.That(_water.transform.position, Is.Not.EqualTo(placed), "the next tap places it");
             Assert.That(_tap.isPlacingAgain, Is.False);
             Assert.That(floor.gameObject.activeSelf, Is.False, "hidden again");
-            Assert.That(_logs.Where(l => l.type != LogType.Log), Is.Empty);
+            Assert.That(_sample.Logs.Where(l => l.type != LogType.Log), Is.Empty);
         }
 
         [Test]
         public void ADragIsNoHoldAndDisablingTapToPlaceShowsThePlanes()
         {
             ARPlane floor = Floor();
-            Tap(_centre);
+            SampleScene.Tap(_centre);
             SimulatedTouchscreen.BeginTouch(0, _centre);
             for (int i = 1; i <= 20; i++)
             {
                 SimulatedTouchscreen.MoveTouch(0, _centre + new Vector2(3f * i, 0f));
-                Frames(1);
+                SampleScene.Frames(1);
             }
             SimulatedTouchscreen.EndTouch(0);
-            Frames(2);
+            SampleScene.Frames(2);
             Assert.That(_tap.isPlacingAgain, Is.False, "a finger that moved 60 px is not held still");
             Assert.That(floor.gameObject.activeSelf, Is.False);
 

@@ -1,14 +1,9 @@
-using System.Collections.Generic;
 using System.Linq;
 using NUnit.Framework;
 using SailingPlus.ARWater.Samples.ARWaterDemo;
 using SailingPlus.ARWater.Tools.Emulation;
 using UnityEngine;
-using UnityEngine.Emulation;
 using UnityEngine.InputSystem.EnhancedTouch;
-using UnityEngine.Rendering;
-using UnityEngine.Rendering.Universal;
-using UnityEngine.XR.ARFoundation;
 using Setting = SailingPlus.ARWater.Samples.ARWaterDemo.WaterEffectsPanel.Setting;
 
 namespace SailingPlus.ARWater.Tools.Tests.Sample
@@ -19,8 +14,7 @@ namespace SailingPlus.ARWater.Tools.Tests.Sample
     [NonParallelizable]
     public class WaterEffectsPanelTests
     {
-        const float Step = 1f / 30f;
-        readonly List<(LogType type, string message)> _logs = new List<(LogType, string)>();
+        SampleScene _sample;
         WaterEffectsPanel _panel;
         WaterSurface _water;
         TapToPlace _tap;
@@ -28,51 +22,24 @@ namespace SailingPlus.ARWater.Tools.Tests.Sample
         [SetUp]
         public void SetUp()
         {
-            Engine.Reset();
-            PlayModeEntry.Enter();
-            _logs.Clear();
-            Logging.written += Record;
-            ARSimulation.supported = true;
-            ARSimulation.AddHorizontalSurface("Floor", new Vector3(0f, -1.4f, 0f), new Vector2(20f, 20f));
-            AssetLoader loader = EmulatedPackage.NewLoader();
-            GraphicsSettings.defaultRenderPipeline = loader.LoadAsset<UniversalRenderPipelineAsset>("Samples~/ARWaterDemo/Settings/ARWaterDemo_URP.asset");
-            AssetLoader.LoadedScene scene = loader.LoadScene("Samples~/ARWaterDemo/Scenes/ARWaterDemo.unity");
+            _sample = new SampleScene();
+            AssetLoader.LoadedScene scene = _sample.Scene;
             _water = scene.Find("AR Water").GetComponent<WaterSurface>();
             _panel = Object.FindAnyObjectByType<WaterEffectsPanel>();
             _tap = Object.FindAnyObjectByType<TapToPlace>();
             // Looking steeply down, so every point of the screen (the panel's too) sees the floor.
             Camera.main.transform.rotation = Quaternion.Euler(70f, 0f, 0f);
-            Frames(30);
+            SampleScene.Frames(30);
             Assert.That(_panel.isExpanded, Is.True, "the sample's panel starts expanded");
         }
 
         [TearDown]
-        public void TearDown()
-        {
-            Logging.written -= Record;
-            Engine.Reset();
-            Engine.isPlaying = false;
-        }
-
-        void Record(LogType type, string message, Object context) => _logs.Add((type, message));
-
-        static void Frames(int count)
-        {
-            for (int i = 0; i < count; i++) PlayerLoop.Frame(Step);
-        }
+        public void TearDown() => _sample.Dispose();
 
         PanelLayout Layout() => PanelLayout.Compute(Screen.safeArea, Screen.width, Screen.height, _panel.textSize, _panel.isExpanded);
 
         // The centre of a GUI rectangle (origin top left) where a touch reports it (origin bottom left).
         static Vector2 TouchAt(Rect gui) => new Vector2(gui.center.x, Screen.height - gui.center.y);
-
-        static void Tap(Vector2 at)
-        {
-            SimulatedTouchscreen.BeginTouch(0, at);
-            Frames(2);
-            SimulatedTouchscreen.EndTouch(0, at);
-            Frames(2);
-        }
 
         [Test]
         public void ATouchOnAChoicesButtonSelectsItAndNoOtherSetting()
@@ -80,15 +47,15 @@ namespace SailingPlus.ARWater.Tools.Tests.Sample
             Assert.That(_water.distortion && _water.caustics, Is.True);
             // Distortion's row is the second from the top: its mirror image about the screen's middle is the caustics
             // row, so a touch read without flipping its y would switch caustics instead.
-            Tap(TouchAt(Layout().Choice(Setting.Distortion, 0)));
+            SampleScene.Tap(TouchAt(Layout().Choice(Setting.Distortion, 0)));
             Assert.That(_water.distortion, Is.False, "Distortion: Off pressed");
             Assert.That(_water.caustics, Is.True, "caustics untouched");
 
-            Tap(TouchAt(Layout().Choice(Setting.Reflection, 2)));
+            SampleScene.Tap(TouchAt(Layout().Choice(Setting.Reflection, 2)));
             Assert.That(_water.reflection, Is.EqualTo(ReflectionMode.Analytic));
-            Tap(TouchAt(Layout().Choice(Setting.Quality, 0)));
+            SampleScene.Tap(TouchAt(Layout().Choice(Setting.Quality, 0)));
             Assert.That(_water.quality, Is.EqualTo(WaterQuality.Low));
-            Assert.That(_logs.Where(l => l.type != LogType.Log), Is.Empty);
+            Assert.That(_sample.Logs.Where(l => l.type != LogType.Log), Is.Empty);
         }
 
         [Test]
@@ -99,10 +66,10 @@ namespace SailingPlus.ARWater.Tools.Tests.Sample
             bool distortion = _water.distortion, refraction = _water.refraction, caustics = _water.caustics;
             PanelLayout layout = Layout();
             // On the panel (a caption, the status line) and off it (left of the panel).
-            Tap(TouchAt(layout.Caption(Setting.Quality)));
-            Tap(TouchAt(layout.Caption(Setting.Caustics)));
-            Tap(TouchAt(layout.Status));
-            Tap(TouchAt(layout.Choice(Setting.Distortion, 0)) - new Vector2(layout.panel.width, 0f));
+            SampleScene.Tap(TouchAt(layout.Caption(Setting.Quality)));
+            SampleScene.Tap(TouchAt(layout.Caption(Setting.Caustics)));
+            SampleScene.Tap(TouchAt(layout.Status));
+            SampleScene.Tap(TouchAt(layout.Choice(Setting.Distortion, 0)) - new Vector2(layout.panel.width, 0f));
             Assert.That((_water.quality, _water.reflection, _water.distortion, _water.refraction, _water.caustics),
                 Is.EqualTo((quality, reflection, distortion, refraction, caustics)));
             Assert.That(_panel.isExpanded, Is.True);
@@ -114,46 +81,46 @@ namespace SailingPlus.ARWater.Tools.Tests.Sample
             // The header toggles: pressed every frame it would flip back and forth.
             Vector2 header = TouchAt(Layout().header);
             SimulatedTouchscreen.BeginTouch(0, header);
-            Frames(2);
+            SampleScene.Frames(2);
             Assert.That(_panel.isExpanded, Is.False, "pressed once: collapsed");
-            Frames(9);
+            SampleScene.Frames(9);
             Assert.That(_panel.isExpanded, Is.False, "held: not pressed again");
             SimulatedTouchscreen.EndTouch(0);
-            Frames(2);
+            SampleScene.Frames(2);
             Assert.That(_panel.isExpanded, Is.False, "released: not pressed again");
-            Tap(TouchAt(Layout().header));
+            SampleScene.Tap(TouchAt(Layout().header));
             Assert.That(_panel.isExpanded, Is.True, "a second touch opens it again");
 
             // A held choice, changed meanwhile by a script, is not selected again.
             Vector2 off = TouchAt(Layout().Choice(Setting.Caustics, 0));
             SimulatedTouchscreen.BeginTouch(0, off);
-            Frames(2);
+            SampleScene.Frames(2);
             Assert.That(_water.caustics, Is.False);
             _water.caustics = true;
-            Frames(5);
+            SampleScene.Frames(5);
             Assert.That(_water.caustics, Is.True);
             SimulatedTouchscreen.EndTouch(0);
-            Frames(2);
+            SampleScene.Frames(2);
         }
 
         [Test]
         public void ATapOnThePanelDoesNotPlaceTheWaterButTheSameTapWithoutThePanelDoes()
         {
-            Tap(TouchAt(Layout().Choice(Setting.Quality, 1)));
+            SampleScene.Tap(TouchAt(Layout().Choice(Setting.Quality, 1)));
             Assert.That(_water.quality, Is.EqualTo(WaterQuality.Medium));
             Assert.That(_tap.isPlaced, Is.False, "the tap on a button did not place the water");
             // A touch that begins on the panel's edge and ends just beside it (a tap still: within 5 px) is the panel's.
             PanelLayout layout = Layout();
             var edge = new Vector2(layout.panel.x + 1f, Screen.height - layout.Caption(Setting.Refraction).center.y);
             SimulatedTouchscreen.BeginTouch(0, edge);
-            Frames(2);
+            SampleScene.Frames(2);
             SimulatedTouchscreen.EndTouch(0, edge - new Vector2(4f, 0f));
-            Frames(2);
+            SampleScene.Frames(2);
             Assert.That(_panel.Covers(edge - new Vector2(4f, 0f)), Is.False, "it ended off the panel");
             Assert.That(_tap.isPlaced, Is.False, "a tap begun on the panel did not place the water");
 
             _panel.enabled = false;
-            Tap(edge);
+            SampleScene.Tap(edge);
             Assert.That(_tap.isPlaced, Is.True, "the floor is there: the same tap with the panel off places the water");
         }
 
@@ -164,11 +131,11 @@ namespace SailingPlus.ARWater.Tools.Tests.Sample
             Rect header = Layout().header;
             Vector2 middle = new Vector2(Screen.width * 0.5f, Screen.height * 0.5f);
             Assert.That(_panel.Covers(middle), Is.True, "expanded, the panel covers the middle of the screen");
-            Tap(TouchAt(header));
+            SampleScene.Tap(TouchAt(header));
             Assert.That(_panel.isExpanded, Is.False);
             Assert.That(Layout().header, Is.EqualTo(header));
             Assert.That(_panel.Covers(middle), Is.False);
-            Tap(middle);
+            SampleScene.Tap(middle);
             Assert.That(_tap.isPlaced, Is.True, "a tap in the middle places the water once the panel is collapsed");
         }
 
