@@ -14,7 +14,8 @@ namespace SailingPlus.ARWater
         public static readonly int FlowSpeed = Shader.PropertyToID("_FlowSpeed");
         public static readonly int FlowStrength = Shader.PropertyToID("_FlowStrength");
         public static readonly int FlowOffset = Shader.PropertyToID("_FlowOffset");
-        public static readonly int Jump = Shader.PropertyToID("_Jump");
+        public static readonly int JumpU = Shader.PropertyToID("_JumpU");
+        public static readonly int JumpV = Shader.PropertyToID("_JumpV");
         public static readonly int NormalStrength = Shader.PropertyToID("_NormalStrength");
         public static readonly int RefractionStrength = Shader.PropertyToID("_RefractionStrength");
         public static readonly int ReflectionStrength = Shader.PropertyToID("_ReflectionStrength");

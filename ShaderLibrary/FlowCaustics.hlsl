@@ -12,7 +12,7 @@
 
 // uv: untiled UV (the water passes its mesh UV times its size in metres); flowSample = the flow map (read at the mesh
 // UV by the caller); causticsPhase = _CausticsPhase (x = phase, yz = jump
-// base); jump = _Jump.xy; scale = _CausticsScale. Returns the focused light above the mean, >= 0 (the map's R).
+// base); jump = (_JumpU, _JumpV); scale = _CausticsScale. Returns the focused light above the mean, >= 0 (the map's R).
 half ARWaterSampleFlowCaustics(TEXTURE2D_PARAM(causticsMap, sampler_causticsMap), float2 uv, float4 flowSample,
                                float4 causticsPhase, float2 jump, float scale, float flowStrength, float flowOffset)
 {

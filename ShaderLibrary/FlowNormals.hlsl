@@ -12,7 +12,7 @@
 // The blended normal from a flow-map sample the caller already holds (the water reads the flow map once for
 // its normals and its caustics): 2 normal-map samples. uv: untiled UV (the water passes its mesh UV times its size in
 // metres, so tiling is per metre); flowSample = the flow map, read by the caller (at the mesh UV);
-// flowPhase = _FlowPhase (x = phase, yz = jump base); jump = _Jump.xy. Returns a unit tangent-space normal.
+// flowPhase = _FlowPhase (x = phase, yz = jump base); jump = (_JumpU, _JumpV). Returns a unit tangent-space normal.
 half3 ARWaterFlowNormalTS(TEXTURE2D_PARAM(normalMap, sampler_normalMap), float2 uv, float4 flowSample, float4 flowPhase,
                           float2 jump, float tiling, float flowStrength, float flowOffset, half normalStrength)
 {

@@ -42,8 +42,10 @@ Shader "Sailing+/AR Water/Caustics"
         _FlowStrength("Flow Strength", Range(0, 0.5)) = 0.1
         // As the water: flow offset.
         _FlowOffset("Flow Offset", Range(-1, 1)) = -0.5
-        // As the water: UV jump per phase (xy), read by C# for _FlowPhase.
-        _Jump("Flow Jump (XY)", Vector) = (0.24, 0.2, 0, 0)
+        // As the water: UV jump per phase along U, read by C# for _FlowPhase.
+        _JumpU("Flow Jump U", Range(-0.5, 0.5)) = 0.24
+        // As the water: UV jump per phase along V.
+        _JumpV("Flow Jump V", Range(-0.5, 0.5)) = 0.2
         // As the water: normal-map strength.
         _NormalStrength("Normal Strength", Range(0, 2)) = 0.4
         // As the water: its world size in metres, copied by C# with the flow block (UV times it: per-metre tiling).

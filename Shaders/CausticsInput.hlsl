@@ -8,7 +8,8 @@
 
 CBUFFER_START(UnityPerMaterial)
     float4 _FlowPhase;
-    float4 _Jump;
+    float _JumpU;
+    float _JumpV;
     half4 _CausticsColor;
     float4 _CausticsPhase;
     float4 _WaterSize;

@@ -56,7 +56,7 @@ half4 CausticsPassFragment(Varyings input) : SV_Target
     #if defined(_DISTORTION)
     float4 flowSample = SAMPLE_TEXTURE2D(_FlowMap, sampler_FlowMap, input.uv);
     half3 normalTS = ARWaterFlowNormalTS(TEXTURE2D_ARGS(_NormalMap, sampler_NormalMap), input.uv * _WaterSize.xy, flowSample,
-                                         _FlowPhase, _Jump.xy, _Tiling, _FlowStrength, _FlowOffset, _NormalStrength);
+                                         _FlowPhase, float2(_JumpU, _JumpV), _Tiling, _FlowStrength, _FlowOffset, _NormalStrength);
     half3 waterNormalWS = ARWaterNormalTangentToWorld(normalTS, input.tangentWS, input.bitangentWS, input.normalWS);
     #else
     half3 waterNormalWS = normalize(input.normalWS);
@@ -67,7 +67,7 @@ half4 CausticsPassFragment(Varyings input) : SV_Target
   #else
     float4 flowSample = SAMPLE_TEXTURE2D(_FlowMap, sampler_FlowMap, input.uv);
     half3 light = ARWaterSampleFlowCaustics(TEXTURE2D_ARGS(_CausticsMap, sampler_CausticsMap), input.uv * _WaterSize.xy, flowSample,
-                                            _CausticsPhase, _Jump.xy, _CausticsScale, _FlowStrength, _FlowOffset);
+                                            _CausticsPhase, float2(_JumpU, _JumpV), _CausticsScale, _FlowStrength, _FlowOffset);
   #endif
     return half4(light * _CausticsColor.rgb * (_CausticsColor.a * max(_CausticsStrength, 0.0)) * GetMainLight().color, 0.0);
 #else

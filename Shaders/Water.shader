@@ -26,8 +26,10 @@ Shader "Sailing+/AR Water/Water"
         _FlowStrength("Flow Strength", Range(0, 0.5)) = 0.1
         // Shifts the distortion of each cycle (Catlike Coding's flow offset; -0.5 centres it).
         _FlowOffset("Flow Offset", Range(-1, 1)) = -0.5
-        // UV jump per phase (xy), so the still movement never looks directional; read by C# for _FlowPhase.
-        _Jump("Flow Jump (XY)", Vector) = (0.24, 0.2, 0, 0)
+        // UV jump per phase along U, so the still movement never looks directional; read by C# for _FlowPhase.
+        _JumpU("Flow Jump U", Range(-0.5, 0.5)) = 0.24
+        // UV jump per phase along V.
+        _JumpV("Flow Jump V", Range(-0.5, 0.5)) = 0.2
         // Normal-map strength: 0.4 tilts the ripples by about 7 degrees (RMS), calm shallow water; the map's own 17
         // degrees (1) reads as wind-whipped foil under the glint.
         _NormalStrength("Normal Strength", Range(0, 2)) = 0.4

@@ -102,7 +102,7 @@ half3 WaterSurfaceNormal(Varyings input, float4 flowSample, half2 rippleSlope)
   #if defined(_DISTORTION)
     // Ripples in world units: the mesh UV (across the water) times its size in metres, so _Tiling is per metre.
     half3 normalTS = ARWaterFlowNormalTS(TEXTURE2D_ARGS(_NormalMap, sampler_NormalMap), input.uv * _WaterSize.xy, flowSample,
-                                         _FlowPhase, _Jump.xy, _Tiling, _FlowStrength, _FlowOffset, _NormalStrength);
+                                         _FlowPhase, float2(_JumpU, _JumpV), _Tiling, _FlowStrength, _FlowOffset, _NormalStrength);
   #else
     half3 normalTS = half3(0.0, 0.0, 1.0);
   #endif
@@ -170,7 +170,7 @@ half4 WaterPassFragment(Varyings input) : SV_Target
     half3 behind = WaterSceneBehind(refractedUV);
   #if defined(_CAUSTICS)
     half caustics = ARWaterSampleFlowCaustics(TEXTURE2D_ARGS(_CausticsMap, sampler_CausticsMap), ARWaterRippleCausticsUV(input.uv * _WaterSize.xy, rippleSlope), flowSample,
-                                              _CausticsPhase, _Jump.xy, _CausticsScale, _FlowStrength, _FlowOffset);
+                                              _CausticsPhase, float2(_JumpU, _JumpV), _CausticsScale, _FlowStrength, _FlowOffset);
     behind = ARWaterCausticsLit(behind, caustics, _CausticsStrength, GetMainLight().color);
   #endif
     // Absorption: the tint filters what is seen through the water instead of painting over it.

@@ -11,7 +11,8 @@
 CBUFFER_START(UnityPerMaterial)
     float4 _FlowPhase;
     half4 _WaterColor;
-    float4 _Jump;
+    float _JumpU;
+    float _JumpV;
     float4 _BackgroundPlane;
     float4 _BackgroundU;
     float4 _BackgroundV;

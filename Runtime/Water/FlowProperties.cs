@@ -6,20 +6,21 @@ namespace SailingPlus.ARWater
     internal static class FlowProperties
     {
         static readonly int[] s_Textures = { ShaderIDs.FlowMap, ShaderIDs.NormalMap };
-        static readonly int[] s_Floats = { ShaderIDs.Tiling, ShaderIDs.FlowSpeed, ShaderIDs.FlowStrength, ShaderIDs.FlowOffset, ShaderIDs.NormalStrength };
-        static readonly int[] s_Vectors = { ShaderIDs.Jump, ShaderIDs.FlowPhase, ShaderIDs.WaterSize };
+        static readonly int[] s_Floats = { ShaderIDs.JumpU, ShaderIDs.JumpV, ShaderIDs.Tiling, ShaderIDs.FlowSpeed, ShaderIDs.FlowStrength, ShaderIDs.FlowOffset, ShaderIDs.NormalStrength };
+        static readonly int[] s_Vectors = { ShaderIDs.FlowPhase, ShaderIDs.WaterSize };
 
-        // _FlowPhase from the material's own _FlowSpeed and _Jump (xy), so the C# side and the shader agree.
-        public static Vector4 Phase(double time, float flowSpeed, Vector4 jump)
-            => WaterClock.FlowPhase(time, flowSpeed, new Vector2(jump.x, jump.y));
+        // _FlowPhase from the material's own _FlowSpeed and _JumpU/_JumpV, so the C# side and the shader agree.
+        public static Vector4 Phase(double time, float flowSpeed, Vector2 jump) => WaterClock.FlowPhase(time, flowSpeed, jump);
+
+        static Vector2 Jump(Material material) => new Vector2(material.GetFloat(ShaderIDs.JumpU), material.GetFloat(ShaderIDs.JumpV));
 
         public static Vector4 Phase(double time, Material material)
-            => Phase(time, material.GetFloat(ShaderIDs.FlowSpeed), material.GetVector(ShaderIDs.Jump));
+            => Phase(time, material.GetFloat(ShaderIDs.FlowSpeed), Jump(material));
 
         // _CausticsPhase: the same clock and jump with the material's own _CausticsSpeed, so the caustics can move
         // slower or faster than the ripples and still never jump.
         public static Vector4 CausticsPhase(double time, Material material)
-            => Phase(time, material.GetFloat(ShaderIDs.CausticsSpeed), material.GetVector(ShaderIDs.Jump));
+            => Phase(time, material.GetFloat(ShaderIDs.CausticsSpeed), Jump(material));
 
         // Copies the whole block, phase included, so the caustics move with the water above them.
         public static void Copy(Material source, Material destination)

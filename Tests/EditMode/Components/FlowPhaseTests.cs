@@ -3,10 +3,10 @@ using UnityEngine;
 
 namespace SailingPlus.ARWater.Tests
 {
-    // What WaterSurface pushes as _FlowPhase each frame, from the time and the material's _FlowSpeed and _Jump.
+    // What WaterSurface pushes as _FlowPhase each frame, from the time and the material's _FlowSpeed and _JumpU/_JumpV.
     public class FlowPhaseTests
     {
-        static readonly Vector4 s_Jump = new Vector4(0.24f, 0.2f, 0f, 0f);
+        static readonly Vector2 s_Jump = new Vector2(0.24f, 0.2f);
 
         [Test]
         public void ThePhaseIsTheWrappedTimeAndJumpsOfTheWholeCycles()

@@ -9,7 +9,7 @@ namespace SailingPlus.ARWater.Tests
     public class WaterClockTests
     {
         const double Day = 86400.0;
-        static readonly Vector2 DefaultJump = new Vector2(0.24F, 0.2F); // the water material's _Jump
+        static readonly Vector2 DefaultJump = new Vector2(0.24F, 0.2F); // the water material's _JumpU, _JumpV
         const float FlowOffset = -0.5F, Tiling = 3F;                    // the material's defaults
 
         // frac(cycles * jump) computed exactly: a float is mantissa / 2^k, so the product is an integer over 2^k.

@@ -349,7 +349,11 @@ namespace SailingPlus.ARWater.Tools.Tests.Preview
             var s0 = Water(t0);
             var s1 = Water(t1);
             s0.Fault = s1.Fault = fault;
-            if (jump != null) s0.Water["_Jump"] = s1.Water["_Jump"] = jump;
+            if (jump != null)
+            {
+                s0.Water["_JumpU"] = s1.Water["_JumpU"] = new[] { jump[0] };
+                s0.Water["_JumpV"] = s1.Water["_JumpV"] = new[] { jump[1] };
+            }
             var a = Render(s0).Frame;
             var b = Render(s1).Frame;
             var (m0, d0) = Statistics(a);
@@ -374,7 +378,7 @@ namespace SailingPlus.ARWater.Tools.Tests.Preview
             // Float time has a 1 s step at 10^7 s (115 days), so its phase is lost; WaterClock's double is not.
             // A jump that binary floats hold exactly keeps the real clock's frame identical there too (the
             // default 0.24 as a float is 0.2399999946, which shifts the pattern by a harmless 1 % of a tile).
-            var exactJump = new[] { 0.25f, 0.125f, 0f, 0f };
+            var exactJump = new[] { 0.25f, 0.125f };
             var real = SameWaterProblems(0.37, 1e7 + 0.37, PlantedFault.None, exactJump);
             Assert.That(real, Is.Empty, string.Join("\n", real));
             Assert.That(SameWaterProblems(0.37, 1e7 + 0.37, PlantedFault.SinglePrecisionClock, exactJump), Is.Not.Empty);

@@ -109,6 +109,23 @@ namespace SailingPlus.ARWater.Tools.Tests.Shaders
                     Assert.That(p.Doc, Is.Not.Empty, $"{shader.DisplayPath}({p.Line}): {p.Name} has no // comment above it");
         }
 
+        // Every number the material inspector shows has bounds: a Range, or a drawer that bounds it (Toggle, ToggleOff,
+        // Enum, KeywordEnum: UnityCsReference MaterialPropertyDrawer.cs). A Vector gets no slider in Unity, so none
+        // is shown. Colours and textures are not numbers here.
+        [Test]
+        public void EveryNumberTheInspectorShowsHasARange()
+        {
+            var bounded = new Regex(@"^(Toggle|ToggleOff|Enum|KeywordEnum)\s*\(");
+            foreach (var shader in ShaderCompiler.LoadPackageShaders())
+                foreach (var p in shader.Properties)
+                {
+                    if (p.IsTexture || p.Type == "Color" || p.Attributes.Contains("HideInInspector")) continue;
+                    bool range = p.Type.StartsWith("Range(", StringComparison.Ordinal);
+                    bool drawer = p.Attributes.Any(a => bounded.IsMatch(a));
+                    Assert.That(range || drawer, Is.True, $"{shader.DisplayPath}({p.Line}): {p.Name} is a {p.Type} without a range or a bounding drawer");
+                }
+        }
+
         [Test]
         public void UnityPerMaterialIsDeclaredOnceAndNothingInItDependsOnTheVariant()
         {

@@ -430,10 +430,9 @@ namespace SailingPlus.ARWater.Tools.Preview
             var m = Material.FromEngine(package.Water, _waterPass);
             if (s.Fault == PlantedFault.RefractionLeaks) m.DisableKeyword("_REFRACTION_DEPTH");
             if (s.Fault == PlantedFault.HardOutline) m.Set("_OutlineFade", 0f);
-            var jump = m.Get("_Jump");
             if (s.Fault == PlantedFault.SinglePrecisionClock)
             {
-                var phase = SinglePrecisionFlowPhase((float)s.Time, m.GetFloat("_FlowSpeed"), new Vector2(jump[0], jump[1]));
+                var phase = SinglePrecisionFlowPhase((float)s.Time, m.GetFloat("_FlowSpeed"), new Vector2(m.GetFloat("_JumpU"), m.GetFloat("_JumpV")));
                 m.Set("_FlowPhase", phase.x, phase.y, phase.z, phase.w);
             }
             if (s.Fault == PlantedFault.FrozenJump)
