@@ -11,18 +11,18 @@ namespace SailingPlus.ARWater.Tools.Tests.Sample
     [NonParallelizable]
     public class SampleAnchorTests
     {
-        SampleScene _sample;
+        PlayingSample _sample;
         GameObject _water;
         TapToPlace _tap;
 
         [SetUp]
         public void SetUp()
         {
-            _sample = new SampleScene();
+            _sample = new PlayingSample();
             AssetLoader.LoadedScene scene = _sample.Scene;
             _water = scene.Find("AR Water");
             _tap = Object.FindAnyObjectByType<TapToPlace>();
-            SampleScene.Frames(30);
+            PlayingSample.Frames(30);
         }
 
         [TearDown]
@@ -35,7 +35,7 @@ namespace SailingPlus.ARWater.Tools.Tests.Sample
         [Test]
         public void ThePlacedWaterFollowsItsAnchorWhenTrackingRefinesThePlane()
         {
-            SampleScene.Tap(Below);
+            PlayingSample.Tap(Below);
             ARAnchor anchor = _tap.anchor;
             Assert.That(anchor, Is.Not.Null, "an anchor on the floor");
             Assert.That(_water.transform.parent, Is.EqualTo(anchor.transform));
@@ -45,7 +45,7 @@ namespace SailingPlus.ARWater.Tools.Tests.Sample
             // ARCore refines the floor: 3 cm lower, 10 cm to the side, turned by 5 degrees.
             Pose before = _sample.Floor.pose;
             _sample.Floor.pose = new Pose(before.position + new Vector3(0.1f, -0.03f, 0f), Quaternion.Euler(0f, 5f, 0f) * before.rotation);
-            SampleScene.Frames(2);
+            PlayingSample.Frames(2);
             Vector3 expected = _sample.Floor.pose.position + _sample.Floor.pose.rotation * (Quaternion.Inverse(before.rotation) * (placed - before.position));
             Assert.That(Vector3.Distance(_water.transform.position, expected), Is.LessThan(1e-4f), "moved with the plane");
             Assert.That(Vector3.Distance(_water.transform.position, placed), Is.GreaterThan(0.05f));
@@ -55,10 +55,10 @@ namespace SailingPlus.ARWater.Tools.Tests.Sample
         [Test]
         public void PlacingAgainLeavesExactlyOneAnchor()
         {
-            SampleScene.Tap(Below);
+            PlayingSample.Tap(Below);
             ARAnchor first = _tap.anchor;
-            SampleScene.Tap(new Vector2(Screen.width * 0.5f, Screen.height * 0.05f));
-            SampleScene.Frames(2);
+            PlayingSample.Tap(new Vector2(Screen.width * 0.5f, Screen.height * 0.05f));
+            PlayingSample.Frames(2);
             Assert.That(Anchors(), Is.EqualTo(1));
             Assert.That(ARSimulation.anchors.Count, Is.EqualTo(1), "the provider has one anchor too");
             Assert.That(first == null, Is.True, "the first anchor's GameObject destroyed");
@@ -70,14 +70,14 @@ namespace SailingPlus.ARWater.Tools.Tests.Sample
         [Test]
         public void AnAnchorTheProviderDropsLeavesTheWater()
         {
-            SampleScene.Tap(Below);
+            PlayingSample.Tap(Below);
             Vector3 placed = _water.transform.position;
             ARSimulation.anchors.Clear();
-            SampleScene.Frames(2);
+            PlayingSample.Frames(2);
             Assert.That(_water != null && _water.activeInHierarchy, Is.True, "the water was not destroyed with its anchor");
             Assert.That(_water.transform.position, Is.EqualTo(placed));
-            SampleScene.Tap(new Vector2(Screen.width * 0.5f, Screen.height * 0.05f));
-            SampleScene.Frames(2);
+            PlayingSample.Tap(new Vector2(Screen.width * 0.5f, Screen.height * 0.05f));
+            PlayingSample.Frames(2);
             Assert.That(Anchors(), Is.EqualTo(1), "the old anchor's GameObject destroyed, the new one there");
             Assert.That(_water.transform.parent, Is.EqualTo(_tap.anchor.transform));
             Assert.That(_sample.Logs.Where(l => l.type != LogType.Log), Is.Empty);
@@ -86,10 +86,10 @@ namespace SailingPlus.ARWater.Tools.Tests.Sample
         [Test]
         public void DisablingTapToPlaceLeavesNoAnchorAndTheWaterWhereItWas()
         {
-            SampleScene.Tap(Below);
+            PlayingSample.Tap(Below);
             Vector3 placed = _water.transform.position;
             _tap.enabled = false;
-            SampleScene.Frames(2);
+            PlayingSample.Frames(2);
             Assert.That(Anchors(), Is.Zero);
             Assert.That(ARSimulation.anchors, Is.Empty);
             Assert.That(_water != null && _water.activeSelf, Is.True, "the water is not destroyed with its anchor");

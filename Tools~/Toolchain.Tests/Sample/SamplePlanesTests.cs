@@ -13,7 +13,7 @@ namespace SailingPlus.ARWater.Tools.Tests.Sample
     [NonParallelizable]
     public class SamplePlanesTests
     {
-        SampleScene _sample;
+        PlayingSample _sample;
         GameObject _water;
         TapToPlace _tap;
         ARPlaneManager _planes;
@@ -22,14 +22,14 @@ namespace SailingPlus.ARWater.Tools.Tests.Sample
         [SetUp]
         public void SetUp()
         {
-            _sample = new SampleScene();
+            _sample = new PlayingSample();
             AssetLoader.LoadedScene scene = _sample.Scene;
             _water = scene.Find("AR Water");
             _tap = Object.FindAnyObjectByType<TapToPlace>();
             _planes = Object.FindAnyObjectByType<ARPlaneManager>();
             // Below the effects panel (which covers the middle of the screen while expanded).
             _centre = new Vector2(Screen.width * 0.5f, Screen.height * 0.3f);
-            SampleScene.Frames(30);
+            PlayingSample.Frames(30);
         }
 
         [TearDown]
@@ -62,29 +62,29 @@ namespace SailingPlus.ARWater.Tools.Tests.Sample
         public void PlacingHidesThePlanesAndAHoldShowsThemUntilTheNextTapPlacesTheWaterAgain()
         {
             ARPlane floor = Floor();
-            SampleScene.Tap(_centre);
+            PlayingSample.Tap(_centre);
             Assert.That(_tap.isPlaced, Is.True);
             Assert.That(floor.gameObject.activeSelf, Is.False, "hidden once placed");
             Assert.That(_planes.enabled, Is.True, "detection keeps running");
 
             // A tap beside the water still moves it: the raycast hits the hidden plane.
             Vector3 placed = _water.transform.position;
-            SampleScene.Tap(new Vector2(Screen.width * 0.5f, Screen.height * 0.05f));
+            PlayingSample.Tap(new Vector2(Screen.width * 0.5f, Screen.height * 0.05f));
             Assert.That(_water.transform.position, Is.Not.EqualTo(placed));
             Assert.That(floor.gameObject.activeSelf, Is.False, "still hidden");
 
             // Touch and hold: the planes show; the water stays where it is until the next tap.
             placed = _water.transform.position;
             SimulatedTouchscreen.BeginTouch(0, _centre);
-            SampleScene.Frames(10);
+            PlayingSample.Frames(10);
             Assert.That(_tap.isPlacingAgain, Is.False, "not yet: a third of a second");
-            SampleScene.Frames(12);
+            PlayingSample.Frames(12);
             Assert.That(_tap.isPlacingAgain, Is.True, "held for 0.7 s");
             SimulatedTouchscreen.EndTouch(0);
-            SampleScene.Frames(2);
+            PlayingSample.Frames(2);
             Assert.That(Shown(floor), Is.True, "shown again to place the water again");
             Assert.That(_water.transform.position, Is.EqualTo(placed), "the hold moved nothing");
-            SampleScene.Tap(_centre);
+            PlayingSample.Tap(_centre);
             Assert.That(_water.transform.position, Is.Not.EqualTo(placed), "the next tap places it");
             Assert.That(_tap.isPlacingAgain, Is.False);
             Assert.That(floor.gameObject.activeSelf, Is.False, "hidden again");
@@ -95,15 +95,15 @@ namespace SailingPlus.ARWater.Tools.Tests.Sample
         public void ADragIsNoHoldAndDisablingTapToPlaceShowsThePlanes()
         {
             ARPlane floor = Floor();
-            SampleScene.Tap(_centre);
+            PlayingSample.Tap(_centre);
             SimulatedTouchscreen.BeginTouch(0, _centre);
             for (int i = 1; i <= 20; i++)
             {
                 SimulatedTouchscreen.MoveTouch(0, _centre + new Vector2(3f * i, 0f));
-                SampleScene.Frames(1);
+                PlayingSample.Frames(1);
             }
             SimulatedTouchscreen.EndTouch(0);
-            SampleScene.Frames(2);
+            PlayingSample.Frames(2);
             Assert.That(_tap.isPlacingAgain, Is.False, "a finger that moved 60 px is not held still");
             Assert.That(floor.gameObject.activeSelf, Is.False);
 

@@ -14,7 +14,7 @@ namespace SailingPlus.ARWater.Tools.Tests.Sample
     [NonParallelizable]
     public class WaterEffectsPanelTests
     {
-        SampleScene _sample;
+        PlayingSample _sample;
         WaterEffectsPanel _panel;
         WaterSurface _water;
         TapToPlace _tap;
@@ -22,14 +22,14 @@ namespace SailingPlus.ARWater.Tools.Tests.Sample
         [SetUp]
         public void SetUp()
         {
-            _sample = new SampleScene();
+            _sample = new PlayingSample();
             AssetLoader.LoadedScene scene = _sample.Scene;
             _water = scene.Find("AR Water").GetComponent<WaterSurface>();
             _panel = Object.FindAnyObjectByType<WaterEffectsPanel>();
             _tap = Object.FindAnyObjectByType<TapToPlace>();
             // Looking steeply down, so every point of the screen (the panel's too) sees the floor.
             Camera.main.transform.rotation = Quaternion.Euler(70f, 0f, 0f);
-            SampleScene.Frames(30);
+            PlayingSample.Frames(30);
             Assert.That(_panel.isExpanded, Is.True, "the sample's panel starts expanded");
         }
 
@@ -47,13 +47,13 @@ namespace SailingPlus.ARWater.Tools.Tests.Sample
             Assert.That(_water.distortion && _water.caustics, Is.True);
             // Distortion's row is the second from the top: its mirror image about the screen's middle is the caustics
             // row, so a touch read without flipping its y would switch caustics instead.
-            SampleScene.Tap(TouchAt(Layout().Choice(Setting.Distortion, 0)));
+            PlayingSample.Tap(TouchAt(Layout().Choice(Setting.Distortion, 0)));
             Assert.That(_water.distortion, Is.False, "Distortion: Off pressed");
             Assert.That(_water.caustics, Is.True, "caustics untouched");
 
-            SampleScene.Tap(TouchAt(Layout().Choice(Setting.Reflection, 2)));
+            PlayingSample.Tap(TouchAt(Layout().Choice(Setting.Reflection, 2)));
             Assert.That(_water.reflection, Is.EqualTo(ReflectionMode.Analytic));
-            SampleScene.Tap(TouchAt(Layout().Choice(Setting.Quality, 0)));
+            PlayingSample.Tap(TouchAt(Layout().Choice(Setting.Quality, 0)));
             Assert.That(_water.quality, Is.EqualTo(WaterQuality.Low));
             Assert.That(_sample.Logs.Where(l => l.type != LogType.Log), Is.Empty);
         }
@@ -66,10 +66,10 @@ namespace SailingPlus.ARWater.Tools.Tests.Sample
             bool distortion = _water.distortion, refraction = _water.refraction, caustics = _water.caustics;
             PanelLayout layout = Layout();
             // On the panel (a caption, the status line) and off it (left of the panel).
-            SampleScene.Tap(TouchAt(layout.Caption(Setting.Quality)));
-            SampleScene.Tap(TouchAt(layout.Caption(Setting.Caustics)));
-            SampleScene.Tap(TouchAt(layout.Status));
-            SampleScene.Tap(TouchAt(layout.Choice(Setting.Distortion, 0)) - new Vector2(layout.panel.width, 0f));
+            PlayingSample.Tap(TouchAt(layout.Caption(Setting.Quality)));
+            PlayingSample.Tap(TouchAt(layout.Caption(Setting.Caustics)));
+            PlayingSample.Tap(TouchAt(layout.Status));
+            PlayingSample.Tap(TouchAt(layout.Choice(Setting.Distortion, 0)) - new Vector2(layout.panel.width, 0f));
             Assert.That((_water.quality, _water.reflection, _water.distortion, _water.refraction, _water.caustics),
                 Is.EqualTo((quality, reflection, distortion, refraction, caustics)));
             Assert.That(_panel.isExpanded, Is.True);
@@ -81,46 +81,46 @@ namespace SailingPlus.ARWater.Tools.Tests.Sample
             // The header toggles: pressed every frame it would flip back and forth.
             Vector2 header = TouchAt(Layout().header);
             SimulatedTouchscreen.BeginTouch(0, header);
-            SampleScene.Frames(2);
+            PlayingSample.Frames(2);
             Assert.That(_panel.isExpanded, Is.False, "pressed once: collapsed");
-            SampleScene.Frames(9);
+            PlayingSample.Frames(9);
             Assert.That(_panel.isExpanded, Is.False, "held: not pressed again");
             SimulatedTouchscreen.EndTouch(0);
-            SampleScene.Frames(2);
+            PlayingSample.Frames(2);
             Assert.That(_panel.isExpanded, Is.False, "released: not pressed again");
-            SampleScene.Tap(TouchAt(Layout().header));
+            PlayingSample.Tap(TouchAt(Layout().header));
             Assert.That(_panel.isExpanded, Is.True, "a second touch opens it again");
 
             // A held choice, changed meanwhile by a script, is not selected again.
             Vector2 off = TouchAt(Layout().Choice(Setting.Caustics, 0));
             SimulatedTouchscreen.BeginTouch(0, off);
-            SampleScene.Frames(2);
+            PlayingSample.Frames(2);
             Assert.That(_water.caustics, Is.False);
             _water.caustics = true;
-            SampleScene.Frames(5);
+            PlayingSample.Frames(5);
             Assert.That(_water.caustics, Is.True);
             SimulatedTouchscreen.EndTouch(0);
-            SampleScene.Frames(2);
+            PlayingSample.Frames(2);
         }
 
         [Test]
         public void ATapOnThePanelDoesNotPlaceTheWaterButTheSameTapWithoutThePanelDoes()
         {
-            SampleScene.Tap(TouchAt(Layout().Choice(Setting.Quality, 1)));
+            PlayingSample.Tap(TouchAt(Layout().Choice(Setting.Quality, 1)));
             Assert.That(_water.quality, Is.EqualTo(WaterQuality.Medium));
             Assert.That(_tap.isPlaced, Is.False, "the tap on a button did not place the water");
             // A touch that begins on the panel's edge and ends just beside it (a tap still: within 5 px) is the panel's.
             PanelLayout layout = Layout();
             var edge = new Vector2(layout.panel.x + 1f, Screen.height - layout.Caption(Setting.Refraction).center.y);
             SimulatedTouchscreen.BeginTouch(0, edge);
-            SampleScene.Frames(2);
+            PlayingSample.Frames(2);
             SimulatedTouchscreen.EndTouch(0, edge - new Vector2(4f, 0f));
-            SampleScene.Frames(2);
+            PlayingSample.Frames(2);
             Assert.That(_panel.Covers(edge - new Vector2(4f, 0f)), Is.False, "it ended off the panel");
             Assert.That(_tap.isPlaced, Is.False, "a tap begun on the panel did not place the water");
 
             _panel.enabled = false;
-            SampleScene.Tap(edge);
+            PlayingSample.Tap(edge);
             Assert.That(_tap.isPlaced, Is.True, "the floor is there: the same tap with the panel off places the water");
         }
 
@@ -131,11 +131,11 @@ namespace SailingPlus.ARWater.Tools.Tests.Sample
             Rect header = Layout().header;
             Vector2 middle = new Vector2(Screen.width * 0.5f, Screen.height * 0.5f);
             Assert.That(_panel.Covers(middle), Is.True, "expanded, the panel covers the middle of the screen");
-            SampleScene.Tap(TouchAt(header));
+            PlayingSample.Tap(TouchAt(header));
             Assert.That(_panel.isExpanded, Is.False);
             Assert.That(Layout().header, Is.EqualTo(header));
             Assert.That(_panel.Covers(middle), Is.False);
-            SampleScene.Tap(middle);
+            PlayingSample.Tap(middle);
             Assert.That(_tap.isPlaced, Is.True, "a tap in the middle places the water once the panel is collapsed");
         }
 

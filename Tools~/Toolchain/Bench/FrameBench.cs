@@ -215,7 +215,7 @@ namespace SailingPlus.ARWater.Tools.Bench
                     t.WaterFragments = frame.WaterFragments;
                     t.CausticsFragments = frame.CausticsFragments;
                     t.FeedReaders = frame.FeedReaders;
-                    t.FeedScale = s.CameraFeedScale;
+                    t.FeedScale = frame.FeedScale;
                     t.OpaqueCopy = s.OpaqueTexture;
                     t.RippleCells = frame.RippleCells;
                     t.RippleStepPasses = frame.RippleStepPasses;

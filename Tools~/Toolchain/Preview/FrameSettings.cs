@@ -199,6 +199,7 @@ namespace SailingPlus.ARWater.Tools.Preview
         public UnityEngine.RectInt ReflectionPart;
         public string ReflectionNote;    // why the planar reflection was skipped, if it was
         public CameraFeedReaders FeedReaders;   // what read the camera-feed copy (None: ARCameraFeed skipped it)
+        public float FeedScale;                  // the copy's scale for those readers (CameraFeedDemand.Scale)
         public IReadOnlyList<string> PackageLog; // what the package's components logged while they decided the frame
         // Captures.Coverage: pixels of the main camera the water and the caustics plane shade (their mesh drawn alone,
         // depth-tested against the frame's opaques; a pixel counts once); -1 when not captured or not drawn.

@@ -45,6 +45,20 @@ namespace SailingPlus.ARWater.Tools.Preview
             // The depth tier (FrameSettings.EnvironmentDepth): ARCore's depth image (eye depth in metres in r) and
             // URP's depth texture (_CameraDepthTexture), made on first use.
             public GpuTexture EnvironmentDepth, DepthTexture;
+            // The camera-feed copy at each size its readers asked for (CameraFeedDemand.Scale), kept so that
+            // configurations taking turns reuse theirs; Feed is this frame's.
+            readonly Dictionary<(int, int), GpuTexture> _feeds = new Dictionary<(int, int), GpuTexture>();
+
+            public GpuTexture FeedOf(GpuContext gpu, Dictionary<GpuTexture, SamplerDesc> samplers, Vector2Int size)
+            {
+                if (!_feeds.TryGetValue((size.x, size.y), out GpuTexture feed))
+                {
+                    feed = gpu.CreateTexture(size.x, size.y, TextureFormat.Rgba8Srgb);
+                    samplers[feed] = SamplerDesc.LinearClamp;
+                    _feeds[(size.x, size.y)] = feed;
+                }
+                return Feed = feed;
+            }
 
             public void SizeReflection(GpuContext gpu, int width, int height)
             {
@@ -57,7 +71,8 @@ namespace SailingPlus.ARWater.Tools.Preview
 
             public void Dispose()
             {
-                foreach (var t in new[] { WorldColor, WorldDepth, CameraImage, Feed, Reflection, ReflectionDepth, Color, Depth, Opaque, Output, CausticsLayer, EnvironmentDepth, DepthTexture }) t?.Dispose();
+                foreach (var t in new[] { WorldColor, WorldDepth, CameraImage, Reflection, ReflectionDepth, Color, Depth, Opaque, Output, CausticsLayer, EnvironmentDepth, DepthTexture }) t?.Dispose();
+                foreach (var feed in _feeds.Values) feed.Dispose();
             }
         }
 
@@ -243,6 +258,9 @@ namespace SailingPlus.ARWater.Tools.Preview
             // 1. ARCameraFeed: the reduced, screen-aligned copy, published as _ARWaterCameraFeedTex, when something reads
             // it: the background plane of a rendered reflection, the analytic tier, refraction without the opaque texture.
             result.FeedReaders = settings.Effects.Water ? package.FeedReaders : CameraFeedReaders.None;
+            // At the size its readers need, as ARCameraFeed sizes its copy.
+            result.FeedScale = CameraFeedDemand.Scale(settings.CameraFeedScale, result.FeedReaders, package.ReflectionScale);
+            _targets.FeedOf(_gpu, _samplers, ReflectionTextureSize.Compute(w, h, result.FeedScale));
             if (result.FeedReaders != CameraFeedReaders.None)
                 Timed(timings, "camera feed copy (ARCameraFeed)", cmd => cmd.Blit(_targets.CameraImage, _targets.Feed, linear: true));
             globalTextures["_ARWaterCameraFeedTex"] = _targets.Feed;
@@ -789,10 +807,8 @@ namespace SailingPlus.ARWater.Tools.Preview
         void EnsureTargets(FrameSettings s)
         {
             _time = s.Time;
-            var feedSize = ReflectionTextureSize.Compute(s.Width, s.Height, s.CameraFeedScale);
             var reflectionSize = ReflectionTextureSize.Compute(s.Width, s.Height, s.ReflectionScale);
             if (_targets != null && _targets.Width == s.Width && _targets.Height == s.Height && _targets.Supersampling == s.CameraSupersampling
-                && _targets.Feed.Width == feedSize.x && _targets.Feed.Height == feedSize.y
                 && _targets.Opaque.Width == Math.Max(1, s.Width / s.OpaqueDownsampling) && _targets.Opaque.Height == Math.Max(1, s.Height / s.OpaqueDownsampling))
                 return;
             _targets?.Dispose();
@@ -803,7 +819,6 @@ namespace SailingPlus.ARWater.Tools.Preview
                 WorldColor = _gpu.CreateTexture(s.Width * ss, s.Height * ss, TextureFormat.Rgba16Float),
                 WorldDepth = _gpu.CreateTexture(s.Width * ss, s.Height * ss, DepthFormat),
                 CameraImage = _gpu.CreateTexture(s.Width, s.Height, TextureFormat.Rgba8Srgb),
-                Feed = _gpu.CreateTexture(feedSize.x, feedSize.y, TextureFormat.Rgba8Srgb),
                 Reflection = _gpu.CreateTexture(reflectionSize.x, reflectionSize.y, ColorFormat),
                 ReflectionDepth = _gpu.CreateTexture(reflectionSize.x, reflectionSize.y, DepthFormat),
                 Color = _gpu.CreateTexture(s.Width, s.Height, ColorFormat),
@@ -811,7 +826,7 @@ namespace SailingPlus.ARWater.Tools.Preview
                 Opaque = _gpu.CreateTexture(Math.Max(1, s.Width / s.OpaqueDownsampling), Math.Max(1, s.Height / s.OpaqueDownsampling), ColorFormat),
                 Output = _gpu.CreateTexture(s.Width, s.Height, TextureFormat.Rgba8Srgb),
             };
-            foreach (var t in new[] { _targets.WorldColor, _targets.CameraImage, _targets.Feed, _targets.Reflection, _targets.Color, _targets.Opaque })
+            foreach (var t in new[] { _targets.WorldColor, _targets.CameraImage, _targets.Reflection, _targets.Color, _targets.Opaque })
                 _samplers[t] = SamplerDesc.LinearClamp;
         }
 

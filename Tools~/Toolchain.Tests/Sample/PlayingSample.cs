@@ -13,7 +13,7 @@ namespace SailingPlus.ARWater.Tools.Tests.Sample
 {
     // The sample scene (Samples~/ARWaterDemo) in Play Mode on the emulated engine, with its URP asset, over a simulated
     // floor 1.4 m under the camera, recording what it logs. Disposing it resets the engine to Edit Mode.
-    sealed class SampleScene : IDisposable
+    sealed class PlayingSample : IDisposable
     {
         public const float Step = 1f / 30f;
 
@@ -21,7 +21,7 @@ namespace SailingPlus.ARWater.Tools.Tests.Sample
         public readonly AssetLoader.LoadedScene Scene;
         public readonly SimulatedSurface Floor;
 
-        public SampleScene()
+        public PlayingSample()
         {
             Engine.Reset();
             PlayModeEntry.Enter();
