@@ -1,5 +1,6 @@
 #if UNITY_EDITOR
 using System;
+using UnityEditor;
 using UnityEditor.SceneManagement;
 using UnityEngine;
 using UnityEngine.SceneManagement;
@@ -7,7 +8,8 @@ using UnityEngine.SceneManagement;
 namespace SailingPlus.ARWater
 {
     // Edit Mode: a component's runtime mesh and material are DontSave, so a scene or prefab saved while they sit in
-    // its renderer would store None there. It takes them out for the save and puts them back after it.
+    // its renderer would store None there. It takes them out for the save and puts them back after it, and takes them
+    // out when Play is pressed, before Unity keeps the scenes to restore after Play Mode.
     internal sealed class EditModeSave
     {
         readonly Action _takeOut;
@@ -16,6 +18,7 @@ namespace SailingPlus.ARWater
         readonly EditorSceneManager.SceneSavedCallback _sceneSaved;
         readonly Action<GameObject> _prefabSaving;
         readonly Action<GameObject> _prefabSaved;
+        readonly Action<PlayModeStateChange> _playModeChanged;
         bool _subscribed;
         bool _out;
 
@@ -27,6 +30,10 @@ namespace SailingPlus.ARWater
             _sceneSaved = scene => PutBack();
             _prefabSaving = root => TakeOut();
             _prefabSaved = root => PutBack();
+            _playModeChanged = state =>
+            {
+                if (state == PlayModeStateChange.ExitingEditMode) TakeOut();
+            };
         }
 
         // Taken out: the renderer holds its own mesh and material until PutBack.
@@ -40,6 +47,7 @@ namespace SailingPlus.ARWater
             EditorSceneManager.sceneSaved += _sceneSaved;
             PrefabStage.prefabSaving += _prefabSaving;
             PrefabStage.prefabSaved += _prefabSaved;
+            EditorApplication.playModeStateChanged += _playModeChanged;
         }
 
         public void Disable()
@@ -51,6 +59,7 @@ namespace SailingPlus.ARWater
             EditorSceneManager.sceneSaved -= _sceneSaved;
             PrefabStage.prefabSaving -= _prefabSaving;
             PrefabStage.prefabSaved -= _prefabSaved;
+            EditorApplication.playModeStateChanged -= _playModeChanged;
         }
 
         void TakeOut()
@@ -60,7 +69,8 @@ namespace SailingPlus.ARWater
             _takeOut();
         }
 
-        // Also called by the component's next update, should a failed save never raise the saved event.
+        // Also called by the component's next update: after Play was pressed, or should a failed save never raise the
+        // saved event.
         public void PutBack()
         {
             if (!_out) return;

@@ -98,6 +98,25 @@ namespace SailingPlus.ARWater.Tools.Tests.Emulation
         }
 
         [Test]
+        public void PressingPlayHandsTheRendererItsOwnBackBeforeEditModeEndsAndTheNextUpdateTakesOver()
+        {
+            int checkedThen = 0;
+            System.Action<UnityEditor.PlayModeStateChange> check = state =>
+            {
+                AssertTheUsersOwnAreIn();
+                checkedThen++;
+            };
+            // Subscribed after the components: it sees what they left.
+            UnityEditor.EditorApplication.playModeStateChanged += check;
+            try { UnityEditor.EditorApplication.RaisePlayModeStateChanged(UnityEditor.PlayModeStateChange.ExitingEditMode); }
+            finally { UnityEditor.EditorApplication.playModeStateChanged -= check; }
+            Assert.That(checkedThen, Is.EqualTo(1));
+            // Play Mode entered without a domain reload keeps the components: their next update renders the copies again.
+            PlayerLoop.Frame(1f / 30f);
+            AssertTheCopiesRender();
+        }
+
+        [Test]
         public void InPlayModeNothingIsTakenOutForASave()
         {
             Engine.Reset();

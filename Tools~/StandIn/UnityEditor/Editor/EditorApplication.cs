@@ -13,6 +13,13 @@ namespace UnityEditor
         // Seconds since the Editor started: here, since the emulation was loaded.
         public static double timeSinceStartup => s_SinceStartup.Elapsed.TotalSeconds;
 
+        public static event Action<PlayModeStateChange> playModeStateChanged;
+
+        // Pressing Play: Unity raises ExitingEditMode before it leaves Edit Mode (and before the scenes are kept for
+        // the return), EnteredPlayMode once playing (Scripting Reference, EditorApplication.playModeStateChanged). The
+        // harnesses raise it; Play Mode itself is entered by the engine emulation.
+        internal static void RaisePlayModeStateChanged(PlayModeStateChange state) => playModeStateChanged?.Invoke(state);
+
         // Asks for one run of the player loop in Edit Mode. The emulation runs it on every frame a test or the
         // preview steps, so there is nothing to queue.
         public static void QueuePlayerLoopUpdate() { }
