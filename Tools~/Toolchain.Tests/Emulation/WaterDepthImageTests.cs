@@ -1,14 +1,12 @@
-using System.Collections.Generic;
 using System.Linq;
 using NUnit.Framework;
 using SailingPlus.ARWater.AR;
-using SailingPlus.ARWater.Tools.Emulation;
 using SailingPlus.ARWater.Tools.Tests.Parity;
 using UnityEngine;
-using UnityEngine.Emulation;
-using UnityEngine.Rendering;
 using UnityEngine.Rendering.Universal;
 using UnityEngine.XR.ARFoundation;
+
+using SailingPlus.ARWater.Tools.Tests.Sample;
 
 namespace SailingPlus.ARWater.Tools.Tests.Emulation
 {
@@ -19,50 +17,25 @@ namespace SailingPlus.ARWater.Tools.Tests.Emulation
     [NonParallelizable]
     public class WaterDepthImageTests
     {
-        const string Scene = "Samples~/ARWaterDemo/Scenes/ARWaterDemo.unity";
-        const string Pipeline = "Samples~/ARWaterDemo/Settings/ARWaterDemo_URP.asset";
-        const float Step = 1f / 30f;
-
-        readonly List<(LogType type, string message)> _logs = new List<(LogType, string)>();
+        PlayingSample _sample;
 
         [SetUp]
-        public void SetUp()
-        {
-            Engine.Reset();
-            PlayModeEntry.Enter();
-            _logs.Clear();
-            Logging.written += Record;
-        }
+        public void SetUp() => _sample = new PlayingSample();
 
         [TearDown]
-        public void TearDown()
-        {
-            Logging.written -= Record;
-            Engine.Reset();
-            Engine.isPlaying = false;
-        }
-
-        void Record(LogType type, string message, Object context) => _logs.Add((type, message));
-
-        static void Frames(int count)
-        {
-            for (int i = 0; i < count; i++) PlayerLoop.Frame(Step);
-        }
+        public void TearDown() => _sample.Dispose();
 
         // A portrait phone: ARCore's display transform turns the landscape image a quarter (u' = 1 - v, v' = u).
         static readonly Matrix4x4 Portrait = new Matrix4x4(
             new Vector4(0f, -1f, 1f, 0f), new Vector4(1f, 0f, 0f, 0f), new Vector4(0f, 0f, 1f, 0f), new Vector4(0f, 0f, 0f, 1f));
 
-        static ARWaterDepth PlaySample(Texture2D depthImage)
+        ARWaterDepth PlaySample(Texture2D depthImage)
         {
-            ARSimulation.supported = true;
             ARSimulation.environmentDepthSupported = true;
             ARSimulation.environmentDepthTexture = depthImage;
             ARSimulation.displayMatrix = Portrait;
-            AssetLoader loader = EmulatedPackage.NewLoader();
-            GraphicsSettings.defaultRenderPipeline = loader.LoadAsset<UniversalRenderPipelineAsset>(Pipeline);
-            loader.LoadScene(Scene);
-            Frames(90);
+            _sample.Load(floor: false);
+            PlayingSample.Frames(90);
             var depth = Camera.main.GetComponent<ARWaterDepth>();
             Assert.That(depth.level, Is.EqualTo(EnvironmentDepthLevel.DepthTexture), depth.problems.ToString());
             return depth;
@@ -98,14 +71,14 @@ namespace SailingPlus.ARWater.Tools.Tests.Emulation
             Assert.That(depth.publishesDepthImage, Is.False);
 
             depth.enabled = true;
-            Frames(1);
+            PlayingSample.Frames(1);
             Assert.That(Shader.GetGlobalTexture(ShaderIDs.EnvironmentDepthTex), Is.SameAs(image), "enabled again: published again");
             Assert.That(Global(ShaderIDs.EnvironmentDepthParams).x, Is.EqualTo(1f));
 
             Object.Destroy(depth.gameObject);
-            Frames(1);
+            PlayingSample.Frames(1);
             Assert.That(EnvironmentDepthImage.isAvailable, Is.False, "destroyed with its camera");
-            Assert.That(_logs.Where(l => l.type == LogType.Error || l.type == LogType.Exception), Is.Empty);
+            Assert.That(_sample.Logs.Where(l => l.type == LogType.Error || l.type == LogType.Exception), Is.Empty);
         }
 
         // Before the first depth image the occlusion manager has none (its environmentDepthTexture is null): the water
@@ -119,7 +92,7 @@ namespace SailingPlus.ARWater.Tools.Tests.Emulation
 
             var image = new Texture2D(16, 12);
             ARSimulation.environmentDepthTexture = image;
-            Frames(1);
+            PlayingSample.Frames(1);
             Assert.That(depth.publishesDepthImage, Is.True);
             Assert.That(Shader.GetGlobalTexture(ShaderIDs.EnvironmentDepthTex), Is.SameAs(image));
         }
@@ -130,7 +103,7 @@ namespace SailingPlus.ARWater.Tools.Tests.Emulation
         {
             ARWaterDepth depth = PlaySample(new Texture2D(16, 12));
             Camera.main.GetComponent<UniversalAdditionalCameraData>().requiresDepthOption = CameraOverrideOption.Off;
-            Frames(1);
+            PlayingSample.Frames(1);
             Assert.That(depth.level, Is.EqualTo(EnvironmentDepthLevel.DepthBuffer), depth.problems.ToString());
             Assert.That(depth.publishesDepthImage, Is.False);
             AssertWithdrawn("depth buffer only");
@@ -144,7 +117,7 @@ namespace SailingPlus.ARWater.Tools.Tests.Emulation
             Transform origin = depth.transform.parent;
             Assert.That(origin, Is.Not.Null, "the AR camera sits under its XR Origin");
             origin.localScale = new Vector3(2f, 2f, 2f);
-            Frames(1);
+            PlayingSample.Frames(1);
             Assert.That(Global(ShaderIDs.EnvironmentDepthParams).y, Is.EqualTo(2f).Within(1e-5f));
         }
 

@@ -11,26 +11,32 @@ using Object = UnityEngine.Object;
 
 namespace SailingPlus.ARWater.Tools.Tests.Sample
 {
-    // The sample scene (Samples~/ARWaterDemo) in Play Mode on the emulated engine, with its URP asset, over a simulated
-    // floor 1.4 m under the camera, recording what it logs. Disposing it resets the engine to Edit Mode.
+    // A fresh emulated engine in Play Mode, recording what it logs; Load then plays the sample scene
+    // (Samples~/ARWaterDemo) with its URP asset on a supported phone, over a simulated floor 1.4 m under the camera
+    // unless asked not to (the AR simulation's other settings are the caller's, made before Load). Disposing it resets
+    // the engine to Edit Mode.
     sealed class PlayingSample : IDisposable
     {
         public const float Step = 1f / 30f;
 
         public readonly List<(LogType type, string message)> Logs = new List<(LogType, string)>();
-        public readonly AssetLoader.LoadedScene Scene;
-        public readonly SimulatedSurface Floor;
+        public AssetLoader.LoadedScene Scene { get; private set; }
+        public SimulatedSurface Floor { get; private set; }
 
         public PlayingSample()
         {
             Engine.Reset();
             PlayModeEntry.Enter();
             Logging.written += Record;
+        }
+
+        public AssetLoader.LoadedScene Load(bool floor = true)
+        {
             ARSimulation.supported = true;
-            Floor = ARSimulation.AddHorizontalSurface("Floor", new Vector3(0f, -1.4f, 0f), new Vector2(20f, 20f));
+            if (floor) Floor = ARSimulation.AddHorizontalSurface("Floor", new Vector3(0f, -1.4f, 0f), new Vector2(20f, 20f));
             AssetLoader loader = EmulatedPackage.NewLoader();
             GraphicsSettings.defaultRenderPipeline = loader.LoadAsset<UniversalRenderPipelineAsset>("Samples~/ARWaterDemo/Settings/ARWaterDemo_URP.asset");
-            Scene = loader.LoadScene("Samples~/ARWaterDemo/Scenes/ARWaterDemo.unity");
+            return Scene = loader.LoadScene("Samples~/ARWaterDemo/Scenes/ARWaterDemo.unity");
         }
 
         void Record(LogType type, string message, Object context) => Logs.Add((type, message));

@@ -19,7 +19,7 @@ namespace SailingPlus.ARWater.Tools.Tests.Sample
         public void SetUp()
         {
             _sample = new PlayingSample();
-            AssetLoader.LoadedScene scene = _sample.Scene;
+            AssetLoader.LoadedScene scene = _sample.Load();
             _water = scene.Find("AR Water");
             _tap = Object.FindAnyObjectByType<TapToPlace>();
             PlayingSample.Frames(30);
