@@ -34,11 +34,7 @@ namespace SailingPlus.ARWater
         public static readonly int BackgroundPlane = Shader.PropertyToID("_BackgroundPlane");
         public static readonly int BackgroundU = Shader.PropertyToID("_BackgroundU");
         public static readonly int BackgroundV = Shader.PropertyToID("_BackgroundV");
-        public static readonly int CausticsMap = Shader.PropertyToID("_CausticsMap");
-        public static readonly int CausticsScale = Shader.PropertyToID("_CausticsScale");
         public static readonly int CausticsStrength = Shader.PropertyToID("_CausticsStrength");
-        public static readonly int CausticsSpeed = Shader.PropertyToID("_CausticsSpeed");
-        public static readonly int CausticsPhase = Shader.PropertyToID("_CausticsPhase");
         public static readonly int WaterSize = Shader.PropertyToID("_WaterSize");
 
         // Caustics material.

@@ -7,18 +7,11 @@ Shader "Sailing+/AR Water/Caustics"
     {
         // The water's flow map (RG flow, A time offset). Import as linear.
         [NoScaleOffset] _FlowMap("Flow Map (RG flow, A time offset)", 2D) = "grey" {}
-        // The water's tangent-space normals.
-        [NoScaleOffset][Normal] _NormalMap("Normal Map", 2D) = "bump" {}
-        // The baked caustic map (Textures/Caustics.png), moved by the flow as on the water. Import as linear, Repeat.
-        [NoScaleOffset] _CausticsMap("Caustic Map", 2D) = "black" {}
-        // Caustic-map tiles per metre (as on the water).
-        _CausticsScale("Caustics Scale (per metre)", Range(0.1, 10)) = 1.6
+        // The water's normal map: tangent-space normals in RG, the light their ripples focus in B (Baked mode), moved
+        // by the flow as on the water. Import as linear data, Repeat.
+        [NoScaleOffset] _NormalMap("Normal Map (RG normal, B caustics)", 2D) = "grey" {}
         // Brightness of the added light (times Caustics Color and the main light).
         _CausticsStrength("Caustics Strength", Range(0, 4)) = 0.3
-        // Caustic flow cycles per second; read by C# to compute _CausticsPhase, not by the shader.
-        _CausticsSpeed("Caustics Speed", Range(0, 1)) = 0.15
-        // Caustic flow phase, written by C# every frame (WaterClock.FlowPhase of _CausticsSpeed).
-        [HideInInspector] _CausticsPhase("Caustics Phase", Vector) = (0, 0, 0, 0)
         // The sun seen from under water, straight above (GPU Gems), for the paper's Sun Map mode. Import as linear, clamped.
         [NoScaleOffset] _SunMap("Sun Map", 2D) = "black" {}
         // Tint (rgb) and intensity (a) of the caustics.
@@ -60,7 +53,7 @@ Shader "Sailing+/AR Water/Caustics"
         [Toggle(_DISTORTION)] _Distortion("Distortion", Float) = 1
         // Inspector toggle of _CAUSTICS (off: adds nothing, no texture sample); not set from C#.
         [Toggle(_CAUSTICS)] _Caustics("Caustics", Float) = 1
-        // Inspector choice of the light: the baked caustic map (default) or the paper's sun-map ray; not set from C#.
+        // Inspector choice of the light: the caustics baked into the normal map (default) or the paper's sun-map ray; not set from C#.
         [KeywordEnum(Baked, SunMap)] _CausticsMode("Caustics Mode", Float) = 0
     }
 

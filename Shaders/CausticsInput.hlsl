@@ -11,7 +11,6 @@ CBUFFER_START(UnityPerMaterial)
     float _JumpU;
     float _JumpV;
     half4 _CausticsColor;
-    float4 _CausticsPhase;
     float4 _WaterSize;
     float _Tiling;
     float _FlowSpeed;
@@ -22,9 +21,7 @@ CBUFFER_START(UnityPerMaterial)
     float _SunMapScale;
     half _RefractiveIndex;
     float _DepthTestBias;
-    float _CausticsScale;
     half _CausticsStrength;
-    float _CausticsSpeed;
     half _Distortion;
     half _Caustics;
     half _CausticsMode;
@@ -34,8 +31,6 @@ TEXTURE2D(_FlowMap);
 SAMPLER(sampler_FlowMap);
 TEXTURE2D(_NormalMap);
 SAMPLER(sampler_NormalMap);
-TEXTURE2D(_CausticsMap);
-SAMPLER(sampler_CausticsMap);
 TEXTURE2D(_SunMap);
 SAMPLER(sampler_SunMap);
 

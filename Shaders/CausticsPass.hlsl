@@ -5,8 +5,8 @@
 // under the water (in AR the water stands on the real ground), parallel to it and with the water's size and UV
 // layout. Drawn additively (Blend One One): light only adds, never paints or darkens. The light is tinted by URP's
 // main light (colour times intensity), so a dim or warm estimated light dims or warms it, and no light gives none.
-// _CAUSTICSMODE_BAKED (default): the baked caustic map moved by the flow, as the water does it (flow map 1 +
-// caustic map 2 = 3 samples). _CAUSTICSMODE_SUNMAP: the paper's sun-map ray: the vertical ray from a ground
+// _CAUSTICSMODE_BAKED (default): the caustics baked into the normal map's B, moved by the flow as on the water (flow
+// map 1 + normal map 2 = 3 samples). _CAUSTICSMODE_SUNMAP: the paper's sun-map ray: the vertical ray from a ground
 // fragment meets the water at the same UV, the water normal there refracts the sunlight, and the refracted ray
 // picks where on the sun map the fragment looks, pretending the ground lies _CausticsDepth under the surface (flow
 // map 1 + normal map 2 with _DISTORTION, sun map 1 = 4). The sun map is read at LOD 0: the lookup's UV jumps with
@@ -14,7 +14,6 @@
 
 #include "Packages/com.unity.render-pipelines.universal/ShaderLibrary/RealtimeLights.hlsl"
 #include "Packages/com.sailingplus.arwater/ShaderLibrary/FlowNormals.hlsl"
-#include "Packages/com.sailingplus.arwater/ShaderLibrary/FlowCaustics.hlsl"
 #include "Packages/com.sailingplus.arwater/ShaderLibrary/Caustics.hlsl"
 #include "Packages/com.sailingplus.arwater/ShaderLibrary/WaterDepth.hlsl"
 
@@ -55,8 +54,10 @@ half4 CausticsPassFragment(Varyings input) : SV_Target
   #if defined(_CAUSTICSMODE_SUNMAP)
     #if defined(_DISTORTION)
     float4 flowSample = SAMPLE_TEXTURE2D(_FlowMap, sampler_FlowMap, input.uv);
+    half unusedCaustics;
     half3 normalTS = ARWaterFlowNormalTS(TEXTURE2D_ARGS(_NormalMap, sampler_NormalMap), input.uv * _WaterSize.xy, flowSample,
-                                         _FlowPhase, float2(_JumpU, _JumpV), _Tiling, _FlowStrength, _FlowOffset, _NormalStrength);
+                                         _FlowPhase, float2(_JumpU, _JumpV), _Tiling, _FlowStrength, _FlowOffset, _NormalStrength,
+                                         unusedCaustics);
     half3 waterNormalWS = ARWaterNormalTangentToWorld(normalTS, input.tangentWS, input.bitangentWS, input.normalWS);
     #else
     half3 waterNormalWS = normalize(input.normalWS);
@@ -66,8 +67,10 @@ half4 CausticsPassFragment(Varyings input) : SV_Target
     half3 light = SAMPLE_TEXTURE2D_LOD(_SunMap, sampler_SunMap, sunUV, 0).rgb;
   #else
     float4 flowSample = SAMPLE_TEXTURE2D(_FlowMap, sampler_FlowMap, input.uv);
-    half3 light = ARWaterSampleFlowCaustics(TEXTURE2D_ARGS(_CausticsMap, sampler_CausticsMap), input.uv * _WaterSize.xy, flowSample,
-                                            _CausticsPhase, float2(_JumpU, _JumpV), _CausticsScale, _FlowStrength, _FlowOffset);
+    half caustics;
+    ARWaterFlowNormalTS(TEXTURE2D_ARGS(_NormalMap, sampler_NormalMap), input.uv * _WaterSize.xy, flowSample,
+                        _FlowPhase, float2(_JumpU, _JumpV), _Tiling, _FlowStrength, _FlowOffset, _NormalStrength, caustics);
+    half3 light = caustics;
   #endif
     return half4(light * _CausticsColor.rgb * (_CausticsColor.a * max(_CausticsStrength, 0.0)) * GetMainLight().color, 0.0);
 #else

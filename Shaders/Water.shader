@@ -7,8 +7,10 @@ Shader "Sailing+/AR Water/Water"
     {
         // Flow map: R = U, G = V flow in [0, 1] (0.5 = still), A = per-pixel time offset. Import as linear.
         [NoScaleOffset] _FlowMap("Flow Map (RG flow, A time offset)", 2D) = "grey" {}
-        // Tangent-space water normals, sampled twice per fragment (once per flow phase).
-        [NoScaleOffset][Normal] _NormalMap("Normal Map", 2D) = "bump" {}
+        // Tangent-space water normals in RG (z rebuilt) and the light their ripples focus in B (Textures/WaterWaves.png,
+        // baked by Tools~/tool textures), sampled twice per fragment (once per flow phase). Import as linear data, not
+        // as a Normal map, which would drop B. Default: flat, no caustics.
+        [NoScaleOffset] _NormalMap("Normal Map (RG normal, B caustics)", 2D) = "grey" {}
         // Base tint (sRGB as authored; a Linear project linearises it); alpha is how much of it covers what is seen
         // through the water. With refraction it is absorption: what is behind is multiplied by lerp(1, tint, alpha), so
         // the floor keeps its colour, a little darker and cooler (a quarter of this teal: about 20 % less red, 15 %
@@ -50,9 +52,9 @@ Shader "Sailing+/AR Water/Water"
         _BackgroundFade("Background Edge Fade", Range(0, 0.5)) = 0.1
         // The main light's glint (ShaderLibrary/Specular.hlsl): the water's reflectance towards the light, 0 = no
         // glint. The lobe is normalised, so this is the share of the light reflected whatever the shininess: the
-        // glint's peak is about strength * (shininess + 8) / 8 times the light, 0.8 at 0.012 (real water's 0.02 gives
+        // glint's peak is about strength * (shininess + 8) / 8 times the light, 0.9 at 0.014 (real water's 0.02 gives
         // 1.3: sparkles clipping to white everywhere the calm surface faces the light).
-        _SpecularStrength("Specular Strength", Range(0, 0.1)) = 0.012
+        _SpecularStrength("Specular Strength", Range(0, 0.1)) = 0.014
         // Blinn-Phong exponent of the glint: higher gives smaller, brighter sparkles carrying the same light.
         _Shininess("Shininess", Range(1, 2048)) = 512
         // Depth tier (_DEPTH, set by C# only where the phone has depth): the water thickness in metres behind the
@@ -71,24 +73,15 @@ Shader "Sailing+/AR Water/Water"
         // Written by C# per camera: _EdgeSoftness where the real world's depth is in the depth buffer (the water
         // then tests its depth that fraction of its distance nearer the camera), else 0.
         [HideInInspector] _DepthTestBias("Depth Test Bias", Float) = 0
-        // The caustic map (Textures/Caustics.png, baked by Tools~/tool textures from the normal map's height field): the
-        // light the ripples focus on the ground, above the mean. Import as linear, Repeat, with mipmaps.
-        [NoScaleOffset] _CausticsMap("Caustic Map", 2D) = "black" {}
-        // Caustic-map tiles per metre (as Tiling for the normals): about 20 cells of light per tile, 3 cm each at 1.6.
-        _CausticsScale("Caustics Scale (per metre)", Range(0.1, 10)) = 1.6
         // How much the focused light adds to what is seen through the water: behind * (1 + caustics * strength *
         // light). 0 = none.
         _CausticsStrength("Caustics Strength", Range(0, 4)) = 1.2
-        // Caustic flow cycles per second; read by C# to compute _CausticsPhase, not by the shader.
-        _CausticsSpeed("Caustics Speed", Range(0, 1)) = 0.15
         // The soft outline: the width of the band, a fraction of the water's size from each edge, over which the
         // water (refraction offset, tint, reflection, glint, caustics) fades out into what lies under it (0 = a hard
         // edge); not set from C#.
         _OutlineFade("Outline Fade (fraction of size)", Range(0, 0.5)) = 0.06
-        // Caustic flow phase, written by C# every frame (WaterClock.FlowPhase of _CausticsSpeed): x = phase, yz = jump base.
-        [HideInInspector] _CausticsPhase("Caustics Phase", Vector) = (0, 0, 0, 0)
         // The water's world size in metres (xy), written by C# (WaterSurface.worldSize): the mesh UV times it is the
-        // ripples' and caustics' UV, so Tiling and Caustics Scale are per metre. (1, 1): a 1 m water.
+        // ripples' and caustics' UV, so Tiling is per metre. (1, 1): a 1 m water.
         [HideInInspector] _WaterSize("Water Size (m)", Vector) = (1, 1, 0, 0)
         // Flow phase, written by C# every frame (WaterClock.FlowPhase): x = phase, yz = jump base.
         [HideInInspector] _FlowPhase("Flow Phase", Vector) = (0, 0, 0, 0)

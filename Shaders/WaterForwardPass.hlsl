@@ -8,10 +8,9 @@
 // where the reflection texture holds nothing), and the main light's glint is added on top in every variant
 // (light, no alpha), so distortion alone already animates it. The whole output fades out over the outline band
 // (_OutlineFade), and the refraction offset with it.
-// Texture samples per fragment: flow map 1 (_DISTORTION, or _CAUSTICS with _REFRACTION) + normal map 2
-// (_DISTORTION), caustic map 2 (_CAUSTICS with _REFRACTION), scene 1 (_REFRACTION), reflection 1
-// (_REFLECTION_PLANAR or _REFLECTION_ANALYTIC): 7 for the
-// effects; URP's depth texture at the refracted UV 1 (_REFRACTION_DEPTH: no leaks) and at the fragment 1 (_DEPTH,
+// Texture samples per fragment: flow map 1 + normal map 2 (_DISTORTION, or _CAUSTICS with _REFRACTION: the normal
+// map's B holds the caustics, so they cost no fetch of their own), scene 1 (_REFRACTION), reflection 1
+// (_REFLECTION_PLANAR or _REFLECTION_ANALYTIC): 5 for the effects; URP's depth texture at the refracted UV 1 (_REFRACTION_DEPTH: no leaks) and at the fragment 1 (_DEPTH,
 // the optional depth tier) and the real world's depth image at the fragment 1 (_DEPTH): 10 at most; the ripple
 // simulation 1 more (_RIPPLES, WaterRipples). No loops, no branches.
 //
@@ -27,7 +26,6 @@
 #include "Packages/com.unity.render-pipelines.universal/ShaderLibrary/DeclareDepthTexture.hlsl"
 #include "Packages/com.unity.render-pipelines.universal/ShaderLibrary/RealtimeLights.hlsl"
 #include "Packages/com.sailingplus.arwater/ShaderLibrary/FlowNormals.hlsl"
-#include "Packages/com.sailingplus.arwater/ShaderLibrary/FlowCaustics.hlsl"
 #include "Packages/com.sailingplus.arwater/ShaderLibrary/Caustics.hlsl"
 #include "Packages/com.sailingplus.arwater/ShaderLibrary/Refraction.hlsl"
 #include "Packages/com.sailingplus.arwater/ShaderLibrary/Outline.hlsl"
@@ -73,16 +71,10 @@ Varyings WaterPassVertex(Attributes input)
     return output;
 }
 
-// The flow map at the mesh UV, read once for the normals and the caustics (0 where neither is on: unused). The
-// caustics light what refraction shows, so without _REFRACTION they have nothing to light and cost nothing.
-float4 WaterFlowSample(Varyings input)
-{
+// The caustics light what refraction shows, so without _REFRACTION they have nothing to light and cost nothing.
 #if defined(_DISTORTION) || (defined(_CAUSTICS) && defined(_REFRACTION))
-    return SAMPLE_TEXTURE2D(_FlowMap, sampler_FlowMap, input.uv);
-#else
-    return 0.0;
+  #define ARWATER_FLOW_SAMPLES
 #endif
-}
 
 // The ripple simulation's slope at the fragment (_RIPPLES; its texture covers the water's UV), else none.
 half2 WaterRippleSlope(Varyings input)
@@ -95,17 +87,25 @@ half2 WaterRippleSlope(Varyings input)
 }
 
 // The world normal every effect uses: flow-distorted with _DISTORTION, tilted by the ripples with _RIPPLES, else the
-// geometric one.
-half3 WaterSurfaceNormal(Varyings input, float4 flowSample, half2 rippleSlope)
+// geometric one; caustics = the light the flow's ripples focus (0 without the flow samples).
+half3 WaterSurfaceNormal(Varyings input, half2 rippleSlope, out half caustics)
 {
+    caustics = 0.0;
 #if defined(_DISTORTION) || defined(_RIPPLES)
-  #if defined(_DISTORTION)
-    // Ripples in world units: the mesh UV (across the water) times its size in metres, so _Tiling is per metre.
-    half3 normalTS = ARWaterFlowNormalTS(TEXTURE2D_ARGS(_NormalMap, sampler_NormalMap), input.uv * _WaterSize.xy, flowSample,
-                                         _FlowPhase, float2(_JumpU, _JumpV), _Tiling, _FlowStrength, _FlowOffset, _NormalStrength);
-  #else
     half3 normalTS = half3(0.0, 0.0, 1.0);
+#endif
+#if defined(ARWATER_FLOW_SAMPLES)
+    // Ripples in world units: the mesh UV (across the water) times its size in metres, so _Tiling is per metre. The
+    // ripple simulation's slope moves the lookup (and the caustics it carries) as its refraction moves the light.
+    float4 flowSample = SAMPLE_TEXTURE2D(_FlowMap, sampler_FlowMap, input.uv);
+    half3 flowNormalTS = ARWaterFlowNormalTS(TEXTURE2D_ARGS(_NormalMap, sampler_NormalMap), ARWaterRippleFlowUV(input.uv * _WaterSize.xy, rippleSlope),
+                                             flowSample, _FlowPhase, float2(_JumpU, _JumpV), _Tiling, _FlowStrength, _FlowOffset,
+                                             _NormalStrength, caustics);
+  #if defined(_DISTORTION)
+    normalTS = flowNormalTS;
   #endif
+#endif
+#if defined(_DISTORTION) || defined(_RIPPLES)
   #if defined(_RIPPLES)
     normalTS = ARWaterAddRippleSlope(normalTS, rippleSlope);
   #endif
@@ -128,9 +128,9 @@ half3 WaterSceneBehind(float2 uv)
 
 half4 WaterPassFragment(Varyings input) : SV_Target
 {
-    float4 flowSample = WaterFlowSample(input);
     half2 rippleSlope = WaterRippleSlope(input);
-    half3 normalWS = WaterSurfaceNormal(input, flowSample, rippleSlope);
+    half caustics;
+    half3 normalWS = WaterSurfaceNormal(input, rippleSlope, caustics);
     float2 screenUV = ARWaterScreenUV(input.screenPos);
     // World positions stay float: a mediump difference of metres-scale positions would band.
     float3 toCamera = _WorldSpaceCameraPos - input.positionWS;
@@ -169,8 +169,6 @@ half4 WaterPassFragment(Varyings input) : SV_Target
   #endif
     half3 behind = WaterSceneBehind(refractedUV);
   #if defined(_CAUSTICS)
-    half caustics = ARWaterSampleFlowCaustics(TEXTURE2D_ARGS(_CausticsMap, sampler_CausticsMap), ARWaterRippleCausticsUV(input.uv * _WaterSize.xy, rippleSlope), flowSample,
-                                              _CausticsPhase, float2(_JumpU, _JumpV), _CausticsScale, _FlowStrength, _FlowOffset);
     behind = ARWaterCausticsLit(behind, caustics, _CausticsStrength, GetMainLight().color);
   #endif
     // Absorption: the tint filters what is seen through the water instead of painting over it.

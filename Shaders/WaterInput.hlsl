@@ -16,7 +16,6 @@ CBUFFER_START(UnityPerMaterial)
     float4 _BackgroundPlane;
     float4 _BackgroundU;
     float4 _BackgroundV;
-    float4 _CausticsPhase;
     float4 _WaterSize;
     float4 _ReflectionUVTransform;
     float _Tiling;
@@ -35,9 +34,7 @@ CBUFFER_START(UnityPerMaterial)
     half _Absorption;
     float _EdgeSoftness;
     float _DepthTestBias;
-    float _CausticsScale;
     half _CausticsStrength;
-    float _CausticsSpeed;
     float _OutlineFade;
     half _Distortion;
     half _Refraction;
@@ -49,8 +46,6 @@ TEXTURE2D(_FlowMap);
 SAMPLER(sampler_FlowMap);
 TEXTURE2D(_NormalMap);
 SAMPLER(sampler_NormalMap);
-TEXTURE2D(_CausticsMap);
-SAMPLER(sampler_CausticsMap);
 TEXTURE2D(_ReflectionTex);
 SAMPLER(sampler_ReflectionTex);
 TEXTURE2D(_RippleTex);

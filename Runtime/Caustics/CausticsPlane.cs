@@ -193,7 +193,6 @@ namespace SailingPlus.ARWater
 
             Material source = water.runtimeMaterial;
             FlowProperties.Copy(source, _instance);
-            _instance.SetVector(ShaderIDs.CausticsPhase, FlowProperties.CausticsPhase(Time.timeAsDouble, _instance));
             _instance.SetFloat(ShaderIDs.CausticsDepth, CausticsPlacement.LookupDepth(_depth));
             CausticsKeywords.ApplyTo(_instance, water.effects);
         }

@@ -17,11 +17,6 @@ namespace SailingPlus.ARWater
         public static Vector4 Phase(double time, Material material)
             => Phase(time, material.GetFloat(ShaderIDs.FlowSpeed), Jump(material));
 
-        // _CausticsPhase: the same clock and jump with the material's own _CausticsSpeed, so the caustics can move
-        // slower or faster than the ripples and still never jump.
-        public static Vector4 CausticsPhase(double time, Material material)
-            => Phase(time, material.GetFloat(ShaderIDs.CausticsSpeed), Jump(material));
-
         // Copies the whole block, phase included, so the caustics move with the water above them.
         public static void Copy(Material source, Material destination)
         {

@@ -97,10 +97,13 @@ namespace SailingPlus.ARWater
             if ((problems & WaterProblems.Fatal) != 0)
                 return default;
 
-            // Flow and normals come from these two maps; without them the distortion would sample the shader's flat
-            // defaults.
+            // Flow, normals and the caustics they carry come from these two maps; without them both effects would
+            // sample the shader's defaults.
             if ((problems & (WaterProblems.MissingFlowMap | WaterProblems.MissingNormalMap)) != 0)
+            {
                 effects.distortion = false;
+                effects.caustics = false;
+            }
             // The planar tier needs URP (RenderSingleCamera) and a PlanarReflection; the analytic one only the shader.
             if ((problems & (WaterProblems.PipelineNotUniversal | WaterProblems.MissingPlanarReflection)) != 0
                 && effects.reflection == ReflectionMode.Planar)

@@ -240,7 +240,6 @@ namespace SailingPlus.ARWater
         void PushFrameValues()
         {
             _instance.SetVector(ShaderIDs.FlowPhase, FlowProperties.Phase(Time.timeAsDouble, _instance));
-            _instance.SetVector(ShaderIDs.CausticsPhase, FlowProperties.CausticsPhase(Time.timeAsDouble, _instance));
             // Per-metre tiling: the ripples keep their size when the water is resized or pinched.
             Vector2 metres = worldSize;
             _instance.SetVector(ShaderIDs.WaterSize, new Vector4(metres.x, metres.y, 0f, 0f));

@@ -77,8 +77,8 @@ namespace SailingPlus.ARWater
             ProblemText.Append(text, problems, WaterProblems.ZeroSize, "The water size must be positive in both directions. The water is off.");
             ProblemText.Append(text, problems, WaterProblems.InvalidTransform, "The water's position or rotation is not a number. The water is off.");
             ProblemText.Append(text, problems, WaterProblems.NotHorizontal, "The water plane is not horizontal (its up is not the world up). Caustics are off.");
-            ProblemText.Append(text, problems, WaterProblems.MissingFlowMap, "The water material has no flow map (_FlowMap). Distortion is off.");
-            ProblemText.Append(text, problems, WaterProblems.MissingNormalMap, "The water material has no normal map (_NormalMap). Distortion is off.");
+            ProblemText.Append(text, problems, WaterProblems.MissingFlowMap, "The water material has no flow map (_FlowMap). Distortion and caustics are off.");
+            ProblemText.Append(text, problems, WaterProblems.MissingNormalMap, "The water material has no normal map (_NormalMap). Distortion and caustics are off.");
             ProblemText.Append(text, problems, WaterProblems.PipelineNotUniversal, "The active render pipeline is not URP (Graphics settings). Planar reflection falls back to the analytic background.");
             ProblemText.Append(text, problems, WaterProblems.MissingPlanarReflection, "Reflection is Planar but no PlanarReflection is enabled on the water. It falls back to the analytic background.");
             return text.ToString();

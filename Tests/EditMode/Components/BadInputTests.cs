@@ -70,13 +70,17 @@ namespace SailingPlus.ARWater.Tests
         }
 
         [Test]
-        public void MissingFlowOrNormalMapTurnsDistortionOff()
+        public void MissingFlowOrNormalMapTurnsDistortionAndTheCausticsItCarriesOff()
         {
             WaterProblems p = Validate(Vector2.one, Vector3.zero, Vector3.up, flow: false);
             Assert.That(p, Is.EqualTo(WaterProblems.MissingFlowMap));
             Assert.That(WaterEffects.Resolve(WaterQuality.High, s_All, p).distortion, Is.False);
+            Assert.That(WaterEffects.Resolve(WaterQuality.High, s_All, p).caustics, Is.False, "the caustics flow with the ripples");
             p = Validate(Vector2.one, Vector3.zero, Vector3.up, normal: false);
             Assert.That(WaterEffects.Resolve(WaterQuality.High, s_All, p).distortion, Is.False);
+            Assert.That(WaterEffects.Resolve(WaterQuality.High, s_All, p).caustics, Is.False, "the caustics are the normal map's B");
+            Assert.That(WaterEffects.Resolve(WaterQuality.High, s_All, p).refraction, Is.True, "refraction needs neither");
+            StringAssert.Contains("Distortion and caustics are off", WaterValidation.Describe(p));
         }
 
         [Test]

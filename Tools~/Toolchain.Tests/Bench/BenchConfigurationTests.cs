@@ -122,7 +122,7 @@ namespace SailingPlus.ARWater.Tools.Tests.Bench
             Assert.That(roles, Does.Contain((ShaderCosts.RippleSourcesRole, "WaterRipples", "ARWaterRippleSources")));
             Assert.That(ShaderCosts.ShadersOf(all).Any(s => s.shader == "WaterRipples"), Is.False);
             var costs = ShaderCosts.Measure(new[] { ripples }, null);
-            Assert.That(costs.Single(s => s.Role == ShaderCosts.WaterRole).Spirv.TextureSamples, Is.EqualTo(9), "the full stack's 8 and the ripples' state");
+            Assert.That(costs.Single(s => s.Role == ShaderCosts.WaterRole).Spirv.TextureSamples, Is.EqualTo(7), "the full stack's 6 and the ripples' state");
             Assert.That(costs.Single(s => s.Role == ShaderCosts.RippleStepRole).Spirv.TextureSamples, Is.EqualTo(5), "the cell and its 4 neighbours");
             Assert.That(FrameBench.SettingsOf(ripples, 64, 128, 0.5).Ripples, Is.Not.Null);
             Assert.That(FrameBench.SettingsOf(all, 64, 128, 0.5).Ripples, Is.Null);
@@ -147,10 +147,10 @@ namespace SailingPlus.ARWater.Tools.Tests.Bench
             var costs = ShaderCosts.Measure(new[] { BenchConfiguration.Base, BenchConfiguration.Find("all"), BenchConfiguration.Find("distortion"), BenchConfiguration.Find("depth") }, null);
             int Samples(string id, string role) => costs.Single(s => s.Configuration.Id == id && s.Role == role).Spirv.TextureSamples;
             Assert.That(Samples("base", ShaderCosts.WaterRole), Is.EqualTo(0));
-            Assert.That(Samples("all", ShaderCosts.WaterRole), Is.EqualTo(8), "flow 1, normal 2, caustics 2, refraction 1, its leak test's depth 1, reflection 1");
+            Assert.That(Samples("all", ShaderCosts.WaterRole), Is.EqualTo(6), "flow 1, normal 2 (the caustics in B), refraction 1, its leak test's depth 1, reflection 1");
             Assert.That(costs.Any(s => s.Configuration.Id == "all" && s.Role == ShaderCosts.CausticsRole), Is.False, "no caustics plane: the water draws them");
             Assert.That(Samples("distortion", ShaderCosts.WaterRole), Is.EqualTo(3), "flow 1, normal 2: the glint reads the normals in every variant");
-            Assert.That(Samples("depth", ShaderCosts.WaterRole), Is.EqualTo(10), "and URP's depth texture and the real world's depth image at the fragment: the depth tier's budget");
+            Assert.That(Samples("depth", ShaderCosts.WaterRole), Is.EqualTo(8), "and URP's depth texture and the real world's depth image at the fragment: the depth tier's budget");
             Assert.That(costs.All(s => s.Adreno == null), "no Adreno compiler given, no Adreno statistics");
         }
 

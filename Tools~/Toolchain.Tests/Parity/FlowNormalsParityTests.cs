@@ -8,7 +8,8 @@ using static SailingPlus.ARWater.Tools.Tests.Parity.ShaderReference;
 namespace SailingPlus.ARWater.Tools.Tests.Parity
 {
     // ARWaterFlowNormalTS (FlowNormals.hlsl) on the flow-map sample at its UV: both phases' normal-map samples and their
-    // blend, on lavapipe with small synthetic maps, against Flow + WaterNormals' references and a C# bilinear sampler.
+    // blend, with the caustics the map carries in B, on lavapipe with small synthetic maps, against Flow + WaterNormals'
+    // references and a C# bilinear sampler.
     // The flow map is point-sampled at its texel centres (so the decoded flow and noise are exact); the normal map is
     // a smooth 32x32 wave, sampled linearly with repeat as the water's is, so 8-bit filtering stays within Half.
     public class FlowNormalsParityTests
@@ -41,14 +42,15 @@ namespace SailingPlus.ARWater.Tools.Tests.Parity
             (byte)(32 + 64 * (i % 4)), (byte)(224 - 64 * (i / 4)), (byte)0, (byte)((i * 97) % 256),
         }).ToArray();
 
-        // A tangent-space normal tilted up to ~0.35 along a wave with the texture's period (so the map tiles).
+        // A slope up to ~0.35 along a wave with the texture's period (so the map tiles), as the shipped map stores it:
+        // the normal's x and y at z = 1 in RG; in B caustics along another wave, and A (unread) at 0.
         static readonly byte[] NormalTexels = Enumerable.Range(0, NormalSize * NormalSize).SelectMany(i =>
         {
             double x = 2 * Math.PI * ((i % NormalSize) + 0.5) / NormalSize, y = 2 * Math.PI * ((i / NormalSize) + 0.5) / NormalSize;
             double nx = 0.35 * Math.Sin(x + 0.5 * Math.Cos(y)), ny = 0.3 * Math.Cos(y - x);
-            double nz = Math.Sqrt(1 - nx * nx - ny * ny);
+            double caustics = 0.5 + 0.45 * Math.Sin(2 * x - y);
             static byte Encode(double n) => (byte)Math.Round((n * 0.5 + 0.5) * 255);
-            return new[] { Encode(nx), Encode(ny), Encode(nz), (byte)255 };
+            return new[] { Encode(nx), Encode(ny), (byte)Math.Round(caustics * 255), (byte)0 };
         }).ToArray();
 
         // Vulkan's sampling formulas (texel centres at half-integers, row 0 at v = 0), RGBA8 as unorm.
@@ -67,7 +69,8 @@ namespace SailingPlus.ARWater.Tools.Tests.Parity
         }
 
         // The function's steps in C#; phaseOffsetB is 0.5 in the shader (a planted mistake passes another).
-        static Expected Reference(float[] r, float phaseOffsetB = 0.5f, bool swapFlow = false)
+        static Expected Reference(float[] r, float phaseOffsetB = 0.5f, bool swapFlow = false, bool storedZ = false,
+                                  int causticsChannel = 2, bool causticsPhaseAOnly = false)
         {
             var flowSample = Sample(FlowTexels, FlowSize, r[0], r[1], FlowSampler);
             var (fu, fv) = DecodeFlow(flowSample[swapFlow ? 1 : 0], flowSample[swapFlow ? 0 : 1]);
@@ -77,12 +80,17 @@ namespace SailingPlus.ARWater.Tools.Tests.Parity
             D3 Normal(double u, double v)
             {
                 var p = Sample(NormalTexels, NormalSize, u, v, NormalSampler);
-                return new D3((p[0] * 2 - 1) * r[11], (p[1] * 2 - 1) * r[11], p[2] * 2 - 1);
+                // The slope (ARWaterUnpackNormalRG): z = 1; a planted mistake reads B as z.
+                double z = storedZ ? p[2] * 2 - 1 : 1;
+                return new D3((p[0] * 2 - 1) * r[11], (p[1] * 2 - 1) * r[11], z);
             }
             var a = FlowUVW(r[0], r[1], fu, fv, r[8], r[9], r[5], r[6], r[10], r[2], r[4], noise, 0f);
             var b = FlowUVW(r[0], r[1], fu, fv, r[8], r[9], r[5], r[6], r[10], r[2], r[4], noise, phaseOffsetB);
             var n = BlendFlowNormals(Normal(a.u, a.v), a.weight, Normal(b.u, b.v), b.weight);
-            return Expected.Of(n.X, n.Y, n.Z);
+            double causticsA = Sample(NormalTexels, NormalSize, a.u, a.v, NormalSampler)[causticsChannel];
+            double causticsB = Sample(NormalTexels, NormalSize, b.u, b.v, NormalSampler)[causticsChannel];
+            double caustics = causticsPhaseAOnly ? causticsA : causticsA * a.weight + causticsB * b.weight;
+            return Expected.Of(n.X, n.Y, n.Z, caustics);
         }
 
         // Every flow texel's centre, phases across the cycle incl. the wrap, two jump bases, tiling, flow strength
@@ -143,60 +151,18 @@ namespace SailingPlus.ARWater.Tools.Tests.Parity
                 .SetName("Perturbed FlowNormalTS: phase B at phase offset 0, not 0.5");
             yield return new TestCaseData((Func<float[], Expected>)(r => Reference(r, swapFlow: true)))
                 .SetName("Perturbed FlowNormalTS: the flow map's r and g swapped");
+            yield return new TestCaseData((Func<float[], Expected>)(r => Reference(r, storedZ: true)))
+                .SetName("Perturbed FlowNormalTS: z read from B, not the slope's 1");
+            yield return new TestCaseData((Func<float[], Expected>)(r => Reference(r, causticsChannel: 0)))
+                .SetName("Perturbed FlowNormalTS: caustics read from R, not B");
+            yield return new TestCaseData((Func<float[], Expected>)(r => Reference(r, causticsPhaseAOnly: true)))
+                .SetName("Perturbed FlowNormalTS: caustics of phase A alone, not blended");
         }
 
         [TestCaseSource(nameof(Perturbations))]
         public void WrongReferenceIsCaught(Func<float[], Expected> wrongReference)
         {
             var parity = Case();
-            var results = Run(parity);
-            Assert.That(parity.Compare(results), Is.Empty, "the right reference agrees");
-            Assert.That(parity.Compare(results, wrongReference), Is.Not.Empty, "the wrong reference must be reported");
-        }
-    
-        // ---- ARWaterSampleFlowCaustics (FlowCaustics.hlsl): the same flow, the caustic map's R per phase, blended ----
-
-        // The normal map stands in for the caustic map (a smooth periodic R channel, sampled linearly with repeat).
-        static Expected CausticsReference(float[] r, float phaseOffsetB = 0.5f, bool noFlow = false)
-        {
-            var flowSample = Sample(FlowTexels, FlowSize, r[0], r[1], FlowSampler);
-            var (fu, fv) = DecodeFlow(flowSample[0], flowSample[1]);
-            double strength = noFlow ? 0 : r[3];
-            fu *= strength;
-            fv *= strength;
-            float noise = (float)flowSample[3];
-            var a = FlowUVW(r[0], r[1], fu, fv, r[8], r[9], r[5], r[6], r[10], r[2], r[4], noise, 0f);
-            var b = FlowUVW(r[0], r[1], fu, fv, r[8], r[9], r[5], r[6], r[10], r[2], r[4], noise, phaseOffsetB);
-            double ra = Sample(NormalTexels, NormalSize, a.u, a.v, NormalSampler)[0], rb = Sample(NormalTexels, NormalSize, b.u, b.v, NormalSampler)[0];
-            return Expected.Of(Math.Max(ra * a.weight + rb * b.weight, 0));
-        }
-
-        // The normal-map grid's phases, jump bases, scales and flow strengths (the last component is unused here).
-        static readonly Tolerance CausticsFiltering = new Tolerance(Tolerance.Half.Absolute + 1.0 / 255, Tolerance.Half.Relative);
-
-        public static ParityCase CausticsCase() => new ParityCase("ARWaterSampleFlowCaustics", ShaderFunction.SampleFlowCaustics, CausticsFiltering,
-            Case().Records.Where(r => r[11] == 1f).ToList(), r => CausticsReference(r));
-
-        [Test]
-        public void FlowCausticsMatchTheReference()
-        {
-            var parity = CausticsCase();
-            var mismatches = parity.Compare(Run(parity));
-            Assert.That(mismatches, Is.Empty, Report(mismatches));
-        }
-
-        public static IEnumerable<TestCaseData> CausticsPerturbations()
-        {
-            yield return new TestCaseData((Func<float[], Expected>)(r => CausticsReference(r, phaseOffsetB: 0f)))
-                .SetName("Perturbed SampleFlowCaustics: phase B at phase offset 0, not 0.5");
-            yield return new TestCaseData((Func<float[], Expected>)(r => CausticsReference(r, noFlow: true)))
-                .SetName("Perturbed SampleFlowCaustics: not moved by the flow");
-        }
-
-        [TestCaseSource(nameof(CausticsPerturbations))]
-        public void WrongCausticsReferenceIsCaught(Func<float[], Expected> wrongReference)
-        {
-            var parity = CausticsCase();
             var results = Run(parity);
             Assert.That(parity.Compare(results), Is.Empty, "the right reference agrees");
             Assert.That(parity.Compare(results, wrongReference), Is.Not.Empty, "the wrong reference must be reported");

@@ -97,7 +97,6 @@ namespace SailingPlus.ARWater.Tools.Tests.Parity
         AbsorbedCover = 19,
         FlowNormalTS = 20,   // Fixtures/FlowNormals.comp.hlsl
         DepthKnown = 21,
-        SampleFlowCaustics = 22,   // Fixtures/FlowNormals.comp.hlsl
         FlowUVMotion = 29,         // Fixtures/FlowNormals.comp.hlsl
         UnleakedUV = 23,
         OutlineFade = 24,

@@ -165,10 +165,11 @@ namespace SailingPlus.ARWater.Tools.Tests.Preview
         }
 
         [Test]
-        public void CausticsRacingAtAFrameRatesSpeedShimmerAndAreCaught()
+        public void FlowRacingAtAFrameRatesSpeedShimmersAndIsCaught()
         {
-            // Planted: _CausticsSpeed taken per frame at 30 fps (0.15 * 30 cycles per second): the network boils.
-            var problems = ShimmerProblems(s => s.Water["_CausticsSpeed"] = new[] { 4.5f }, out string seen);
+            // Planted: _FlowSpeed taken per frame at 30 fps (0.375 * 30 cycles per second): the ripples and the
+            // caustics they carry boil.
+            var problems = ShimmerProblems(s => s.Water["_FlowSpeed"] = new[] { 11.25f }, out string seen);
             TestContext.Progress.WriteLine(seen);
             Assert.That(problems, Has.Some.Contains("shimmer"));
         }

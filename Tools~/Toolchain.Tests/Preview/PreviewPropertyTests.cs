@@ -426,7 +426,7 @@ namespace SailingPlus.ARWater.Tools.Tests.Preview
 
         // Sparkles: a few water pixels (0.02 % to 10 %) turn into highlights, at most one in 50 of them clipped to white,
         // and a quarter second later most of them are elsewhere (the flow moves them); not none, not a white sheet, not
-        // clipped blots, not a fixed pattern. (The calm defaults of issue 12 light about 0.06 % with none clipped; the
+        // clipped blots, not a fixed pattern. (The calm defaults light about 0.02 % to 0.05 % with none clipped; the
         // rippled ones before it about 1.1 %, 5 % of them clipped.)
         static List<string> GlintProblems(Func<double, FrameSettings> settings)
         {

@@ -49,14 +49,14 @@ namespace SailingPlus.ARWater.Tools.Tests.Shaders
                 "the reflection enum has no off-less variant");
         }
 
-        // DESIGN.md's per-effect samples of the water: flow map 1 (shared by the normals and the caustics), normal map 2
-        // (_DISTORTION), caustic map 2 (_CAUSTICS, which lights what refraction shows, so only with _REFRACTION), scene 1
+        // DESIGN.md's per-effect samples of the water: flow map 1 and normal map 2 (_DISTORTION, or _CAUSTICS, which lights
+        // what refraction shows, so only with _REFRACTION: the caustics are the normal map's B), scene 1
         // (_REFRACTION), URP's depth texture at the refracted UV 1 (_REFRACTION_DEPTH, with _REFRACTION), reflection 1,
         // the depth tier's depth texture and depth image 2 (_DEPTH), the ripple simulation's state 1 (_RIPPLES).
         static int WaterSamples(IReadOnlyCollection<string> k)
         {
             bool distortion = k.Contains("_DISTORTION"), refraction = k.Contains("_REFRACTION"), caustics = k.Contains("_CAUSTICS") && refraction;
-            return (distortion || caustics ? 1 : 0) + (distortion ? 2 : 0) + (caustics ? 2 : 0) + (refraction ? 1 : 0)
+            return (distortion || caustics ? 3 : 0) + (refraction ? 1 : 0)
                    + (refraction && k.Contains("_REFRACTION_DEPTH") ? 1 : 0) + (k.Contains("_REFLECTION_OFF") ? 0 : 1) + (k.Contains("_DEPTH") ? 2 : 0)
                    + (k.Contains("_RIPPLES") ? 1 : 0);
         }
@@ -68,25 +68,25 @@ namespace SailingPlus.ARWater.Tools.Tests.Shaders
                 Assert.That(v.Fragment.Stats.TextureSamples, Is.EqualTo(WaterSamples(v.Keywords)), v.ToString());
         }
 
-        // DESIGN.md's budget: 7 for the effects (every variant without the optional tiers), 8 with the refraction's
-        // leak test (_REFRACTION_DEPTH), 10 with the depth tier too (the depth texture and the depth image), one more
+        // DESIGN.md's budget: 5 for the effects (every variant without the optional tiers), 6 with the refraction's
+        // leak test (_REFRACTION_DEPTH), 8 with the depth tier too (the depth texture and the depth image), one more
         // with the ripples (_RIPPLES).
         [Test]
-        public void WaterWithEveryEffectOnTakesAtMostSevenSamplesOneMoreForTheLeakTestAndTwoForTheDepthTier()
+        public void WaterWithEveryEffectOnTakesAtMostFiveSamplesOneMoreForTheLeakTestAndTwoForTheDepthTier()
         {
             var water = CompiledShaders.Of(Water);
             var all = water.Where(v => v.Keywords.Contains("_DISTORTION") && v.Keywords.Contains("_REFRACTION") && v.Keywords.Contains("_CAUSTICS")
                                        && !v.Keywords.Contains("_REFLECTION_OFF")).ToList();
             Assert.That(all.Count, Is.EqualTo(2 * 3 * 2 * 2));
             foreach (var v in all)
-                Assert.That(v.Fragment.Stats.TextureSamples, Is.EqualTo(7 + (v.Keywords.Contains("_REFRACTION_DEPTH") ? 1 : 0) + (v.Keywords.Contains("_DEPTH") ? 2 : 0)
+                Assert.That(v.Fragment.Stats.TextureSamples, Is.EqualTo(5 + (v.Keywords.Contains("_REFRACTION_DEPTH") ? 1 : 0) + (v.Keywords.Contains("_DEPTH") ? 2 : 0)
                                                                         + (v.Keywords.Contains("_RIPPLES") ? 1 : 0)), v.ToString());
             Assert.That(water.Where(v => !v.Keywords.Contains("_DEPTH") && !v.Keywords.Contains("_REFRACTION_DEPTH") && !v.Keywords.Contains("_RIPPLES"))
-                .Max(v => v.Fragment.Stats.TextureSamples), Is.EqualTo(7));
-            Assert.That(water.Max(v => v.Fragment.Stats.TextureSamples), Is.EqualTo(11));
+                .Max(v => v.Fragment.Stats.TextureSamples), Is.EqualTo(5));
+            Assert.That(water.Max(v => v.Fragment.Stats.TextureSamples), Is.EqualTo(9));
         }
 
-        // The budget check allows each optional tier its samples on top of the effects' 7 (the leak test 1, the depth
+        // The budget check allows each optional tier its samples on top of the effects' 5 (the leak test 1, the depth
         // tier 2), and nothing more: the same variants fail when a tier may add one less, and a tier keyword of another
         // shader adds nothing here.
         [Test]
@@ -95,28 +95,28 @@ namespace SailingPlus.ARWater.Tools.Tests.Shaders
             var water = CompiledShaders.Of(Water);
             foreach (var v in water)
                 Assert.That(ShaderBudgets.Budget(v, ShaderBudgets.FragmentSamples[Water]),
-                    Is.EqualTo(7 + (v.Keywords.Contains("_REFRACTION_DEPTH") ? 1 : 0) + (v.Keywords.Contains("_DEPTH") ? 2 : 0) + (v.Keywords.Contains("_RIPPLES") ? 1 : 0)), v.ToString());
+                    Is.EqualTo(5 + (v.Keywords.Contains("_REFRACTION_DEPTH") ? 1 : 0) + (v.Keywords.Contains("_DEPTH") ? 2 : 0) + (v.Keywords.Contains("_RIPPLES") ? 1 : 0)), v.ToString());
             Assert.That(ShaderBudgets.Violations(water), Is.Empty);
 
-            // The variants at their full budget with _DEPTH: every effect on, 2 reflections x 3 refraction sources x with or
-            // without _RIPPLES.
+            // The variants at their full budget with _DEPTH: refraction and a reflection on, the flow's samples (distortion,
+            // caustics or both: 3), 2 reflections x 3 refraction sources x with or without _RIPPLES.
             var noTier = new Dictionary<string, IReadOnlyDictionary<string, int>> { [Water] = new Dictionary<string, int> { ["_DEPTH"] = 1, ["_REFRACTION_DEPTH"] = 1, ["_RIPPLES"] = 1 } };
             var failing = ShaderBudgets.Violations(water, null, noTier);
-            Assert.That(failing, Has.Count.EqualTo(12), string.Join("\n", failing));
-            Assert.That(failing, Has.All.Contain("_DEPTH").And.All.Contain("_CAUSTICS"));
+            Assert.That(failing, Has.Count.EqualTo(3 * 2 * 3 * 2), string.Join("\n", failing));
+            Assert.That(failing, Has.All.Contain("_DEPTH").And.All.Contain("_REFRACTION").And.None.Contain("_REFLECTION_OFF"));
             var noLeakTest = new Dictionary<string, IReadOnlyDictionary<string, int>> { [Water] = new Dictionary<string, int> { ["_DEPTH"] = 2, ["_REFRACTION_DEPTH"] = 0, ["_RIPPLES"] = 1 } };
             failing = ShaderBudgets.Violations(water, null, noLeakTest);
-            // With _REFRACTION_DEPTH at its full budget: every effect on, 2 reflections x with or without _DEPTH x _RIPPLES.
-            Assert.That(failing, Has.Count.EqualTo(8), string.Join("\n", failing));
+            // With _REFRACTION_DEPTH at its full budget: the flow's 3, 2 reflections x with or without _DEPTH x _RIPPLES.
+            Assert.That(failing, Has.Count.EqualTo(3 * 2 * 2 * 2), string.Join("\n", failing));
             Assert.That(failing, Has.All.Contain("_REFRACTION_DEPTH"));
             var noRipples = new Dictionary<string, IReadOnlyDictionary<string, int>> { [Water] = new Dictionary<string, int> { ["_DEPTH"] = 2, ["_REFRACTION_DEPTH"] = 1, ["_RIPPLES"] = 0 } };
             failing = ShaderBudgets.Violations(water, null, noRipples);
-            // With _RIPPLES at its full budget: every effect on, 2 reflections x 3 refraction sources x with or without _DEPTH.
-            Assert.That(failing, Has.Count.EqualTo(12), string.Join("\n", failing));
+            // With _RIPPLES at its full budget: the flow's 3, 2 reflections x 3 refraction sources x with or without _DEPTH.
+            Assert.That(failing, Has.Count.EqualTo(3 * 2 * 3 * 2), string.Join("\n", failing));
             Assert.That(failing, Has.All.Contain("_RIPPLES"));
             var otherShader = new Dictionary<string, IReadOnlyDictionary<string, int>> { [Caustics] = new Dictionary<string, int> { ["_DEPTH"] = 1, ["_REFRACTION_DEPTH"] = 1 } };
-            // Then no tier adds to the water's 7: every variant above it fails.
-            Assert.That(ShaderBudgets.Violations(water, null, otherShader), Has.Count.EqualTo(water.Count(v => WaterSamples(v.Keywords) > 7)).And.Count.GreaterThan(6));
+            // Then no tier adds to the water's 5: every variant above it fails.
+            Assert.That(ShaderBudgets.Violations(water, null, otherShader), Has.Count.EqualTo(water.Count(v => WaterSamples(v.Keywords) > 5)).And.Count.GreaterThan(6));
         }
 
         [Test]
@@ -132,18 +132,20 @@ namespace SailingPlus.ARWater.Tools.Tests.Shaders
         }
 
         [Test]
-        public void EveryEffectOnIsFlowOneNormalsTwoCausticsTwoRefractionOneReflectionOne()
+        public void EveryEffectOnIsFlowOneNormalsTwoRefractionOneReflectionOneAndTheCausticsNone()
         {
             var water = CompiledShaders.Of(Water);
             foreach (string reflection in new[] { "_REFLECTION_PLANAR", "_REFLECTION_ANALYTIC" })
             {
                 var all = water.Single(v => v.Keywords.SequenceEqual(new[] { "_DISTORTION", "_REFRACTION", reflection, "_CAUSTICS" }));
-                Assert.That(all.Fragment.Stats.TextureSamples, Is.EqualTo(7), all.ToString());
-                Assert.That(CompiledShaders.Swap(water, all, "_CAUSTICS", null).Fragment.Stats.TextureSamples, Is.EqualTo(5), "caustic map 2");
-                Assert.That(CompiledShaders.Swap(water, all, "_REFRACTION", null).Fragment.Stats.TextureSamples, Is.EqualTo(4), "refraction 1 and the caustics it carries 2");
-                Assert.That(CompiledShaders.Swap(water, all, reflection, "_REFLECTION_OFF").Fragment.Stats.TextureSamples, Is.EqualTo(6));
-                Assert.That(CompiledShaders.Swap(water, all, "_DISTORTION", null).Fragment.Stats.TextureSamples, Is.EqualTo(5), "normal map 2: the caustics keep the flow map");
-                Assert.That(CompiledShaders.Swap(water, all, null, "_REFRACTION_DEPTH").Fragment.Stats.TextureSamples, Is.EqualTo(8), "the leak test's depth sample");
+                Assert.That(all.Fragment.Stats.TextureSamples, Is.EqualTo(5), all.ToString());
+                Assert.That(CompiledShaders.Swap(water, all, "_CAUSTICS", null).Fragment.Stats.TextureSamples, Is.EqualTo(5), "the caustics ride on the normal map's samples");
+                Assert.That(CompiledShaders.Swap(water, all, "_REFRACTION", null).Fragment.Stats.TextureSamples, Is.EqualTo(4), "refraction 1");
+                Assert.That(CompiledShaders.Swap(water, all, reflection, "_REFLECTION_OFF").Fragment.Stats.TextureSamples, Is.EqualTo(4));
+                Assert.That(CompiledShaders.Swap(water, all, "_DISTORTION", null).Fragment.Stats.TextureSamples, Is.EqualTo(5), "the caustics keep the flow and normal maps");
+                var noFlow = CompiledShaders.Swap(water, CompiledShaders.Swap(water, all, "_DISTORTION", null), "_CAUSTICS", null);
+                Assert.That(noFlow.Fragment.Stats.TextureSamples, Is.EqualTo(2), "neither: refraction and reflection alone");
+                Assert.That(CompiledShaders.Swap(water, all, null, "_REFRACTION_DEPTH").Fragment.Stats.TextureSamples, Is.EqualTo(6), "the leak test's depth sample");
             }
         }
 
@@ -155,7 +157,7 @@ namespace SailingPlus.ARWater.Tools.Tests.Shaders
             var baked = CompiledShaders.Swap(caustics, sun, "_CAUSTICSMODE_SUNMAP", "_CAUSTICSMODE_BAKED");
             Assert.That(sun.Fragment.Stats.TextureSamples, Is.EqualTo(4), "flow map 1 + normal map 2 + sun map 1");
             Assert.That(CompiledShaders.Swap(caustics, sun, "_DISTORTION", null).Fragment.Stats.TextureSamples, Is.EqualTo(1), "sun map");
-            Assert.That(baked.Fragment.Stats.TextureSamples, Is.EqualTo(3), "flow map 1 + caustic map 2");
+            Assert.That(baked.Fragment.Stats.TextureSamples, Is.EqualTo(3), "flow map 1 + normal map 2 (the caustics in B)");
             Assert.That(CompiledShaders.Swap(caustics, baked, "_DISTORTION", null).Fragment.Stats.TextureSamples, Is.EqualTo(3), "the baked map flows in either case");
             foreach (var off in caustics.Where(v => !v.Keywords.Contains("_CAUSTICS")))
                 Assert.That(off.Fragment.Stats.TextureSamples, Is.Zero, "_CAUSTICS off: adds nothing, with no sample");
@@ -315,7 +317,7 @@ namespace SailingPlus.ARWater.Tools.Tests.Shaders
             Assert.That(report, Does.Contain("frag-samples").And.Contain("frag-arith"));
             Assert.That(report, Does.Contain("UnityPerMaterial of " + Water + ": identical"));
             Assert.That(report, Does.Contain("texture-sample budgets").And.Contain(": ok"));
-            Assert.That(report, Does.Contain(Water + " <= 7 (+1 with _REFRACTION_DEPTH, +2 with _DEPTH, +1 with _RIPPLES)"));
+            Assert.That(report, Does.Contain(Water + " <= 5 (+1 with _REFRACTION_DEPTH, +2 with _DEPTH, +1 with _RIPPLES)"));
             Assert.That(CompiledShaders.Run.Variants.All(v => v.Fragment.Stats.Arithmetic > 0 || v.Fragment.Stats.TextureSamples == 0));
         }
     }

@@ -95,7 +95,7 @@ namespace SailingPlus.ARWater.Tools.Tests.Shaders
                 string text = Strip(File.ReadAllText(file));
                 Assert.That(engine.Match(text).Success, Is.False, $"{file} reads {engine.Match(text).Value}");
                 string name = Path.GetFileName(file);
-                if (name == "FlowNormals.hlsl" || name == "FlowCaustics.hlsl" || name == "Globals.hlsl") continue;   // need Core's texture macros
+                if (name == "FlowNormals.hlsl" || name == "Globals.hlsl") continue;   // need Core's texture macros
                 foreach (Match m in Regex.Matches(text, @"#\s*include\s+""([^""]+)"""))
                     Assert.That(m.Groups[1].Value, Does.StartWith("Packages/com.sailingplus.arwater/ShaderLibrary/"), file);
             }

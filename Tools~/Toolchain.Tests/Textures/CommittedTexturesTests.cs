@@ -48,7 +48,7 @@ namespace SailingPlus.ARWater.Tools.Tests.Textures
                 Assert.That(TexturesCommand.Run(new[] { "--out", dir }), Is.EqualTo(0));
                 Assert.That(Directory.GetFiles(dir).Select(Path.GetFileName).OrderBy(n => n, StringComparer.Ordinal), Is.EqualTo(new[]
                 {
-                    "Caustics.png", "Caustics.png.meta", "CausticsSun.png", "CausticsSun.png.meta", "FlowMap.png", "FlowMap.png.meta", "WaterNormal.png", "WaterNormal.png.meta",
+                    "CausticsSun.png", "CausticsSun.png.meta", "FlowMap.png", "FlowMap.png.meta", "WaterWaves.png", "WaterWaves.png.meta",
                 }));
                 Assert.That(TexturesCommand.Run(new[] { "--out", dir, "--check" }), Is.EqualTo(0), "fresh output is up to date");
 

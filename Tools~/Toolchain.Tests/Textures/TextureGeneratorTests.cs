@@ -16,13 +16,25 @@ namespace SailingPlus.ARWater.Tools.Tests.Textures
         static Image FlowMapImage => Decoded(TexturesCommand.FlowMapFile);
         static Image NormalMapImage => Decoded(TexturesCommand.NormalMapFile);
         static Image SunMapImage => Decoded(TexturesCommand.SunMapFile);
-        static Image CausticMapImage => Decoded(TexturesCommand.CausticMapFile);
+        // The caustics the normal map carries in B, as a grey image.
+        static Image CausticMapImage
+        {
+            get
+            {
+                var normals = NormalMapImage;
+                var image = new Image(normals.Width, normals.Height);
+                for (int y = 0; y < normals.Height; y++)
+                    for (int x = 0; x < normals.Width; x++)
+                        image.SetPixel(x, y, normals[x, y, 2], normals[x, y, 2], normals[x, y, 2], 1f);
+                return image;
+            }
+        }
 
         [Test]
         public void FlowAndNormalMapsTileAcrossTheirEdges()
         {
             Assert.That(Tiles(FlowMapImage, new[] { 0, 1, 3 }, out string flow), Is.True, "flow map: " + flow);
-            Assert.That(Tiles(NormalMapImage, new[] { 0, 1, 2 }, out string normal), Is.True, "normal map: " + normal);
+            Assert.That(Tiles(NormalMapImage, new[] { 0, 1 }, out string normal), Is.True, "normal map: " + normal);
         }
 
         [Test]
@@ -79,6 +91,19 @@ namespace SailingPlus.ARWater.Tools.Tests.Textures
         }
 
         [Test]
+        public void NoSlopeOfTheShippedNormalMapIsClipped()
+        {
+            // RG hold slopes in -1..1; the generator clips steeper ones, which would flatten the ripples' crests.
+            var image = NormalMapImage;
+            double steepest = 0;
+            for (int y = 0; y < image.Height; y++)
+                for (int x = 0; x < image.Width; x++)
+                    for (int c = 0; c < 2; c++) steepest = Math.Max(steepest, Math.Abs(image[x, y, c] * 2.0 - 1.0));
+            Assert.That(steepest, Is.LessThan(1.0 - 0.5 / 255), "the steepest slope component: no byte at 0 or 255");
+            Assert.That(steepest, Is.GreaterThan(0.4), "ripples, not a flat map");
+        }
+
+        [Test]
         public void NormalMapUsesUnityTangentSpaceWithGreenUp()
         {
             // Planted heights rising towards +u, then towards +v (the top of the image in the PNG).
@@ -91,17 +116,21 @@ namespace SailingPlus.ARWater.Tools.Tests.Textures
                     towardsU[j * n + i] = i / (double)n;
                     towardsV[j * n + i] = j / (double)n;
                 }
-            var slopeU = WaterNormalMap.NormalsFromHeight(towardsU, n, 0);
-            var slopeV = WaterNormalMap.NormalsFromHeight(towardsV, n, 0);
+            var blue = Enumerable.Range(0, n * n).Select(k => k / (float)(n * n)).ToArray();
+            var slopeU = WaterNormalMap.NormalsFromHeight(towardsU, n, 0, blue);
+            var slopeV = WaterNormalMap.NormalsFromHeight(towardsV, n, 0, blue);
 
             var a = WaterNormalMap.Decode(slopeU, 5, 5);
+            Assert.That(slopeU[5, slopeU.Height - 1 - 5, 0], Is.EqualTo(0f).Within(1e-6), "a slope of 1 is stored as red 0");
             Assert.That(a.x, Is.EqualTo(-Math.Sqrt(0.5)).Within(1e-6), "height rising along +u tilts the normal to -x");
             Assert.That(a.y, Is.EqualTo(0).Within(1e-6));
             var b = WaterNormalMap.Decode(slopeV, 5, 5);
             Assert.That(b.y, Is.EqualTo(-Math.Sqrt(0.5)).Within(1e-6), "height rising along +v tilts the normal to -y");
             Assert.That(b.x, Is.EqualTo(0).Within(1e-6));
             Assert.That(slopeV[5, slopeV.Height - 1 - 5, 1], Is.LessThan(0.5f), "texel j = 5 from the bottom is PNG row height-1-5, green below 0.5");
-            Assert.That(slopeV[5, slopeV.Height - 1 - 5, 2], Is.EqualTo((float)(Math.Sqrt(0.5) * 0.5 + 0.5)).Within(1e-6), "blue = z");
+            Assert.That(b.z, Is.EqualTo(Math.Sqrt(0.5)).Within(1e-6), "normalised with z = 1");
+            Assert.That(slopeV[5, slopeV.Height - 1 - 5, 2], Is.EqualTo(blue[5 * n + 5]), "blue = the caustics of texel (5, 5)");
+            Assert.That(WaterNormalMap.Caustics(slopeV, 7, 3), Is.EqualTo(blue[3 * n + 7]), "read back from the bottom row up");
         }
 
         [Test]
@@ -216,7 +245,7 @@ namespace SailingPlus.ARWater.Tools.Tests.Textures
         }
 
         [Test]
-        public void CausticMapTilesAndIsGrey()
+        public void CausticChannelTiles()
         {
             // The map is periodic by construction (wrapping gradient, splat and filter), but it is noisy at the
             // texel scale, so the seam is judged against the spread of the interior steps only: a real seam (an
@@ -229,24 +258,53 @@ namespace SailingPlus.ARWater.Tools.Tests.Textures
                 double seam = LineDifference(map, map.Width - 1, 0, columns, new[] { 0 });
                 Assert.That(seam, Is.LessThan(mean + 4 * sd), $"{(columns ? "columns" : "rows")}: seam {seam:0.####}, interior {mean:0.####} +- {sd:0.####}");
             }
-            for (int y = 0; y < map.Height; y++)
-                for (int x = 0; x < map.Width; x++)
-                    Assert.That(map[x, y, 1] == map[x, y, 0] && map[x, y, 2] == map[x, y, 0], Is.True, $"texel ({x}, {y}) is not grey");
         }
 
         [Test]
         public void CausticMapConservesTheLightItRefracts()
         {
             // Forward transport moves light, it does not make it: the landed irradiance averages the flat surface's.
-            var irradiance = CausticMap.Irradiance(new CausticMapSettings());
+            var irradiance = CausticMap.Irradiance(new WaterNormalSettings());
             Assert.That(irradiance.Average(), Is.EqualTo(1.0).Within(1e-9));
             // Focusing: some texels get several times the mean, many less (those store 0: no light added).
             Assert.That(irradiance.Max(), Is.GreaterThan(4.0));
             Assert.That(irradiance.Count(v => v <= 1.0), Is.GreaterThan(irradiance.Length / 3));
             // A flat surface focuses nothing: every texel gets the mean and the map is black.
-            var flat = new CausticMapSettings { Size = 32, Surface = new WaterNormalSettings { Size = 32, MinCycles = 2, MaxCycles = 8, RmsSlope = 1e-12 } };
+            var flat = new WaterNormalSettings { Size = 32, MinCycles = 2, MaxCycles = 8, RmsSlope = 1e-12 };
             Assert.That(CausticMap.Irradiance(flat).Max(), Is.EqualTo(1.0).Within(1e-6));
-            Assert.That(CausticMap.Generate(flat).Pixels.Where((v, i) => i % 4 != 3).Max(), Is.LessThan(0.5f / 255f), "rounds to byte 0");
+            Assert.That(WaterNormalMap.Generate(flat).Pixels.Where((v, i) => i % 4 == 2).Max(), Is.LessThan(0.5f / 255f), "blue rounds to byte 0");
+        }
+
+        // How much the caustics in B follow the focusing of the slopes in RG: the correlation of B with the slopes'
+        // convergence (-div of the refracted offset, which is where light gathers a little under the surface).
+        static double CausticsToSpread(Image caustics, Image slopes)
+        {
+            int n = slopes.Width;
+            double Slope(int i, int j, int c) => slopes[(i + n) % n, (j + n) % n, c] * 2.0 - 1.0;
+            var a = new List<double>();
+            var b = new List<double>();
+            for (int j = 0; j < n; j++)
+                for (int i = 0; i < n; i++)
+                {
+                    a.Add(caustics[i, j, 2]);
+                    // Image rows run top-down, so +v is -row.
+                    b.Add((Slope(i + 1, j, 0) - Slope(i - 1, j, 0)) + (Slope(i, j - 1, 1) - Slope(i, j + 1, 1)));
+                }
+            double ma = a.Average(), mb = b.Average();
+            double cov = a.Zip(b, (x, y) => (x - ma) * (y - mb)).Sum();
+            return cov / Math.Sqrt(a.Sum(x => (x - ma) * (x - ma)) * b.Sum(y => (y - mb) * (y - mb)));
+        }
+
+        [Test]
+        public void TheCausticsInBlueAreTheLightTheRipplesInRedAndGreenFocus()
+        {
+            var map = NormalMapImage;
+            double own = CausticsToSpread(map, map);
+            var other = WaterNormalMap.Generate(new WaterNormalSettings { Seed = 99 });
+            double foreign = CausticsToSpread(other, map);
+            TestContext.Progress.WriteLine($"correlation with its own ripples {own:0.###}, with another seed's {foreign:0.###}");
+            Assert.That(own, Is.GreaterThan(0.3), "light gathers where its own normals spread");
+            Assert.That(Math.Abs(foreign), Is.LessThan(0.1), "and not where another map's do");
         }
 
         [Test]

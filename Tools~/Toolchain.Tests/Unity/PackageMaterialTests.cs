@@ -19,10 +19,10 @@ namespace SailingPlus.ARWater.Tools.Tests.Unity
         public static IEnumerable<TestCaseData> Materials()
         {
             yield return new TestCaseData("Materials/ARWater_Water.mat", "Shaders/Water.shader",
-                new Dictionary<string, string> { ["_FlowMap"] = "Textures/FlowMap.png", ["_NormalMap"] = "Textures/WaterNormal.png", ["_CausticsMap"] = "Textures/Caustics.png", ["_ReflectionTex"] = null, ["_RippleTex"] = null })
+                new Dictionary<string, string> { ["_FlowMap"] = "Textures/FlowMap.png", ["_NormalMap"] = "Textures/WaterWaves.png", ["_ReflectionTex"] = null, ["_RippleTex"] = null })
                 .SetName("Water");
             yield return new TestCaseData("Materials/ARWater_Caustics.mat", "Shaders/Caustics.shader",
-                new Dictionary<string, string> { ["_FlowMap"] = "Textures/FlowMap.png", ["_NormalMap"] = "Textures/WaterNormal.png", ["_CausticsMap"] = "Textures/Caustics.png", ["_SunMap"] = "Textures/CausticsSun.png" })
+                new Dictionary<string, string> { ["_FlowMap"] = "Textures/FlowMap.png", ["_NormalMap"] = "Textures/WaterWaves.png", ["_SunMap"] = "Textures/CausticsSun.png" })
                 .SetName("Caustics");
             yield return new TestCaseData("Materials/ARWater_BackgroundPlane.mat", "Shaders/BackgroundPlane.shader", new Dictionary<string, string>())
                 .SetName("BackgroundPlane");

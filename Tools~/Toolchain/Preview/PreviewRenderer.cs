@@ -84,8 +84,8 @@ namespace SailingPlus.ARWater.Tools.Preview
         readonly Dictionary<(TexturePixels, int), GpuTexture> _textures = new Dictionary<(TexturePixels, int), GpuTexture>();
         readonly Dictionary<GpuTexture, SamplerDesc> _samplers = new Dictionary<GpuTexture, SamplerDesc>();
         readonly Dictionary<string, GpuTexture> _defaultTextures = new Dictionary<string, GpuTexture>(StringComparer.Ordinal);
-        readonly TexturePixels _flowMap, _normalMap, _sunMap, _causticMap;
-        readonly SamplerDesc _flowSampler, _normalSampler, _sunSampler, _causticSampler;
+        readonly TexturePixels _flowMap, _normalMap, _sunMap;
+        readonly SamplerDesc _flowSampler, _normalSampler, _sunSampler;
         readonly MeshData _waterMesh, _causticsMesh, _backgroundPlaneMesh;
         readonly Dictionary<Renderable, Dictionary<string, GpuTexture>> _itemTextures = new Dictionary<Renderable, Dictionary<string, GpuTexture>>();
         Targets _targets;
@@ -114,9 +114,8 @@ namespace SailingPlus.ARWater.Tools.Preview
                 _sensorPass = ShaderPass.Load(Path.Combine(ShaderFolder, "PreviewScreen.shader"), "Sensor");
 
                 (_flowMap, _flowSampler) = PackageTexture("FlowMap.png");
-                (_normalMap, _normalSampler) = PackageTexture("WaterNormal.png");
+                (_normalMap, _normalSampler) = PackageTexture("WaterWaves.png");
                 (_sunMap, _sunSampler) = PackageTexture("CausticsSun.png");
-                (_causticMap, _causticSampler) = PackageTexture("Caustics.png");
 
                 Scene = PreviewScene.CreateDefault(_worldPass, _litPass);
                 _waterMesh = Shapes.HorizontalQuad(Scene.WaterSize);
@@ -530,10 +529,8 @@ namespace SailingPlus.ARWater.Tools.Preview
                 m.SetTexture("_FlowMap", Texture(_flowMap, flowLevel, _flowSampler));
                 m.SetTexture("_NormalMap", Texture(_normalMap, normalLevel, _normalSampler));
             }
-            // The sun map's lookup is LOD 0 in the shader; the caustic map is mipmapped like the normal map.
+            // The sun map's lookup is LOD 0 in the shader.
             caustics.SetTexture("_SunMap", Texture(_sunMap, 0, _sunSampler));
-            water.SetTexture("_CausticsMap", Texture(_causticMap, MipLevel(camera, _causticMap.Width * water.GetFloat("_CausticsScale") * _waterWorldSize.x), _causticSampler));
-            caustics.SetTexture("_CausticsMap", Texture(_causticMap, MipLevel(camera, _causticMap.Width * caustics.GetFloat("_CausticsScale") * _waterWorldSize.x), _causticSampler));
             return normalLevel;
         }
 

@@ -14,7 +14,7 @@ namespace SailingPlus.ARWater.Tools.Shaders
     {
         public static readonly IReadOnlyDictionary<string, int> FragmentSamples = new Dictionary<string, int>
         {
-            ["Sailing+/AR Water/Water"] = 7,          // flow map 1, normal map 2, caustic map 2, refraction 1, reflection 1
+            ["Sailing+/AR Water/Water"] = 5,          // flow map 1, normal map 2 (with the caustics in B), refraction 1, reflection 1
             ["Sailing+/AR Water/Caustics"] = 4,       // sun-map mode: flow map 1, normal map 2, sun map 1 (baked: 3)
             ["Sailing+/AR Water/Background Plane"] = 1,
             ["Hidden/Sailing+/AR Water/Ripples"] = 5,   // the step: the cell and its 4 neighbours (Load); the sources: the cell
@@ -60,7 +60,7 @@ namespace SailingPlus.ARWater.Tools.Shaders
             return violations;
         }
 
-        // "Water <= 7 (+1 with _REFRACTION_DEPTH, +2 with _DEPTH, +1 with _RIPPLES)" for the report.
+        // "Water <= 5 (+1 with _REFRACTION_DEPTH, +2 with _DEPTH, +1 with _RIPPLES)" for the report.
         public static string Describe(string shader, int budget)
         {
             string text = $"{shader} <= {budget}";

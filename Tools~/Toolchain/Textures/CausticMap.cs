@@ -1,22 +1,14 @@
 using System;
-using SailingPlus.ARWater.Tools.Images;
 
 namespace SailingPlus.ARWater.Tools.Textures
 {
-    // Parameters of Textures/Caustics.png. The defaults are what the committed file is made with.
+    // Parameters of the caustics packed into the normal map's blue channel (WaterNormalSettings.Caustics). The
+    // defaults are what the committed Textures/WaterWaves.png is made with.
     public sealed class CausticMapSettings
     {
-        public const int DefaultSize = 256;
-
-        public int Size { get; set; } = DefaultSize;
-
-        // The surface: the normal map's own height field (WaterNormalSettings' defaults), so the caustics focus
-        // the light of the ripples the water shows.
-        public WaterNormalSettings Surface { get; set; } = new WaterNormalSettings();
-
-        // Rays per side of the texture: a dense grid, RaysPerTexel^2 rays per height-field texel (the gradient
-        // bilinear between texels), so every output texel receives many rays even where the light spreads.
-        public int RaysPerTexel { get; set; } = 2;
+        // Rays per side of a height-field texel: a dense grid, RaysPerTexel^2 rays per texel (the gradient bilinear
+        // between texels), so every output texel receives many rays even where the light spreads.
+        public int RaysPerTexel { get; set; } = 3;
 
         // Depth of the ground the rays land on, in texture widths. The ripples' curvature focuses the refracted
         // sunlight into a network of lines at about this depth: at 0.05 the lines are faint, beyond 0.2 they cross
@@ -25,39 +17,30 @@ namespace SailingPlus.ARWater.Tools.Textures
 
         public double RefractiveIndex { get; set; } = 1.33;
 
-        // Gaussian filter of the landed light, in output texels (sigma): rays are points, light is not.
-        public double FilterSigma { get; set; } = 0.8;
+        // Gaussian filter of the landed light, in texels (sigma): rays are points, light is not.
+        public double FilterSigma { get; set; } = 1.0;
 
         // Stored value = 1 - exp(-(irradiance / mean - 1) / Range) where above the mean, else 0: only the light the
         // focusing adds, so the water adds it to what lies behind and never darkens (the spread-out parts store 0).
         public double Range { get; set; } = 1.5;
     }
 
-    // The caustic map (_CausticsMap): forward light transport through the water's height field. Sunlight falls
-    // straight down on the surface, each ray of a dense grid refracts at the surface normal and travels to the
-    // ground Depth below, where it is splatted (bilinear, wrapping, so the map tiles exactly); the landed
-    // irradiance, filtered and relative to its mean, is where light focuses: a connected network of bright lines.
-    // Grey in RGB, linear (imported as data, Repeat, mipmaps).
+    // The caustics (the normal map's B, ShaderLibrary/FlowNormals.hlsl): forward light transport through the
+    // normal map's own height field, so the light is what the ripples the water shows focus, texel for texel, and
+    // moves with them. Sunlight falls straight down on the surface, each ray of a dense grid refracts at the
+    // surface normal and travels to the ground Depth below, where it is splatted (bilinear, wrapping, so the map
+    // tiles exactly); the landed irradiance, filtered and relative to its mean, is where light focuses: a connected
+    // network of bright lines.
     public static class CausticMap
     {
-        public const PngFormat Format = PngFormat.Rgb8;
-
-        public static Image Generate(CausticMapSettings settings = null)
+        // Stored values (Value) per texel, j from the bottom: what the normal map's blue channel holds.
+        public static float[] Values(double[] heights, WaterNormalSettings surface)
         {
-            settings ??= new CausticMapSettings();
-            var irradiance = Irradiance(settings);
-            int n = settings.Size;
-            var image = new Image(n, n);
-            for (int j = 0; j < n; j++)
-            {
-                int row = Texels.Row(image, j);
-                for (int i = 0; i < n; i++)
-                {
-                    float v = (float)Value(irradiance[j * n + i], settings.Range);
-                    image.SetPixel(i, row, v, v, v, 1f);
-                }
-            }
-            return image;
+            var irradiance = Irradiance(heights, surface);
+            var values = new float[irradiance.Length];
+            var settings = surface.Caustics ?? new CausticMapSettings();
+            for (int k = 0; k < values.Length; k++) values[k] = (float)Value(irradiance[k], settings.Range);
+            return values;
         }
 
         // The stored value of a relative irradiance: 0 at or below the mean, 1 - exp(-excess / range) above it,
@@ -65,17 +48,19 @@ namespace SailingPlus.ARWater.Tools.Textures
         public static double Value(double relativeIrradiance, double range)
             => relativeIrradiance <= 1.0 ? 0.0 : 1.0 - Math.Exp(-(relativeIrradiance - 1.0) / range);
 
-        // Landed irradiance per output texel (j from the bottom) relative to the mean (a flat surface gives 1
-        // everywhere), after the filter.
-        public static double[] Irradiance(CausticMapSettings settings)
+        // Landed irradiance per texel of the surface (j from the bottom) relative to the mean (a flat surface gives
+        // 1 everywhere), after the filter.
+        public static double[] Irradiance(WaterNormalSettings surface) => Irradiance(WaterNormalMap.HeightField(surface), surface);
+
+        public static double[] Irradiance(double[] heights, WaterNormalSettings surface)
         {
-            int n = settings.Size;
-            if (n < 4) throw new ArgumentOutOfRangeException(nameof(settings), $"caustic map size must be at least 4, got {n}");
+            var settings = surface.Caustics ?? new CausticMapSettings();
+            int n = surface.Size;
+            if (heights.Length != n * n) throw new ArgumentException($"a {n}x{n} height field needs {n * n} values, got {heights.Length}");
             if (!(settings.Depth >= 0) || !(settings.RefractiveIndex >= 1) || settings.RaysPerTexel < 1 || !(settings.FilterSigma >= 0) || !(settings.Range > 0))
-                throw new ArgumentOutOfRangeException(nameof(settings), "depth >= 0, refractive index >= 1, rays per texel >= 1, filter sigma >= 0 and range > 0");
-            var surface = settings.Surface;
-            int m = surface.Size;
-            var (gu, gv) = Gradient(WaterNormalMap.HeightField(surface), m, surface.RmsSlope);
+                throw new ArgumentOutOfRangeException(nameof(surface), "caustics: depth >= 0, refractive index >= 1, rays per texel >= 1, filter sigma >= 0 and range > 0");
+            int m = n;
+            var (gu, gv) = Gradient(heights, m, surface.RmsSlope);
 
             double eta = 1.0 / settings.RefractiveIndex;
             var accumulated = new double[n * n];

@@ -26,9 +26,8 @@ namespace SailingPlus.ARWater.Tools.Textures
         }
 
         public const string FlowMapFile = "FlowMap.png";
-        public const string NormalMapFile = "WaterNormal.png";
+        public const string NormalMapFile = "WaterWaves.png";
         public const string SunMapFile = "CausticsSun.png";
-        public const string CausticMapFile = "Caustics.png";
 
         public static string DefaultFolder => Path.Combine(RepoPaths.Root, "Textures");
 
@@ -36,9 +35,8 @@ namespace SailingPlus.ARWater.Tools.Textures
         public static IReadOnlyList<Output> GenerateAll() => new[]
         {
             new Output(FlowMapFile, Images.Png.Encode(FlowMap.Generate(), FlowMap.Format), TextureImportSettings.LinearData(clamp: false, readable: true)),
-            new Output(NormalMapFile, Images.Png.Encode(WaterNormalMap.Generate(), WaterNormalMap.Format), TextureImportSettings.NormalMap()),
+            new Output(NormalMapFile, Images.Png.Encode(WaterNormalMap.Generate(), WaterNormalMap.Format), TextureImportSettings.LinearData(clamp: false)),
             new Output(SunMapFile, Images.Png.Encode(SunMap.Generate(), SunMap.Format), TextureImportSettings.LinearData(clamp: true)),
-            new Output(CausticMapFile, Images.Png.Encode(CausticMap.Generate(), CausticMap.Format), TextureImportSettings.LinearData(clamp: false)),
         };
 
         public static int Run(string[] args)

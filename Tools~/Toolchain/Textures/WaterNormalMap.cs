@@ -4,7 +4,7 @@ using SailingPlus.ARWater.Tools.Images;
 
 namespace SailingPlus.ARWater.Tools.Textures
 {
-    // Parameters of Textures/WaterNormal.png. The defaults are what the committed file is made with.
+    // Parameters of Textures/WaterWaves.png. The defaults are what the committed file is made with.
     public sealed class WaterNormalSettings
     {
         public const int DefaultSize = 512;
@@ -26,12 +26,17 @@ namespace SailingPlus.ARWater.Tools.Textures
         // Root-mean-square slope |grad h| of the surface (0.3 is a tilt of about 17 degrees); heights are
         // scaled to hit it. The shader scales the tilt further with _NormalStrength.
         public double RmsSlope { get; set; } = 0.3;
+
+        // The light this surface focuses, baked into the blue channel.
+        public CausticMapSettings Caustics { get; set; } = new CausticMapSettings();
     }
 
-    // The water normal map (_NormalMap): tangent-space normals of a tileable height field of small ripples,
-    // n = normalize(-dh/du, -dh/dv, 1) by central differences with wrap-around, stored as n * 0.5 + 0.5 in
-    // RGB. Unity's convention (OpenGL style): +X = +u (red), +Y = +v = up in the image (green), +Z out of
-    // the surface (blue). Imported as a Normal map (textureType 1), so it is linear.
+    // The water normal map (_NormalMap): the slopes of a tileable height field of small ripples, the tangent-space
+    // normal (-dh/du, -dh/dv, 1) before normalising, by central differences with wrap-around, x and y stored as
+    // x * 0.5 + 0.5 in RG (Unity's convention, OpenGL style: +X = +u, +Y = +v = up in the image; the shader
+    // normalises, ShaderLibrary/WaterNormals.hlsl), and in B the light the same ripples focus on the ground
+    // (CausticMap): the water's flow samples carry its caustics at no extra fetch. Imported as linear data
+    // (textureType 0), not as a Normal map, which would re-encode RG as a unit normal and drop B.
     public static class WaterNormalMap
     {
         public const PngFormat Format = PngFormat.Rgb8;
@@ -43,7 +48,8 @@ namespace SailingPlus.ARWater.Tools.Textures
             if (n < 4) throw new ArgumentOutOfRangeException(nameof(settings), $"normal map size must be at least 4, got {n}");
             if (!(settings.MinCycles >= 1 && settings.MaxCycles >= settings.MinCycles && settings.MaxCycles < n / 2.0))
                 throw new ArgumentOutOfRangeException(nameof(settings), $"wave cycles must satisfy 1 <= MinCycles <= MaxCycles < Size / 2 (got {settings.MinCycles}..{settings.MaxCycles} for {n})");
-            return NormalsFromHeight(HeightField(settings), n, settings.RmsSlope);
+            var heights = HeightField(settings);
+            return NormalsFromHeight(heights, n, settings.RmsSlope, CausticMap.Values(heights, settings));
         }
 
         // Heights h[j * size + i] (j from the bottom), one period of the wave sum over the texture.
@@ -107,10 +113,11 @@ namespace SailingPlus.ARWater.Tools.Textures
         }
 
         // Tangent-space normals of heights (j from the bottom, in units where the texture is 1 wide), scaled
-        // so the RMS slope is rmsSlope (0 or less: use the heights as they are).
-        public static Image NormalsFromHeight(double[] heights, int size, double rmsSlope)
+        // so the RMS slope is rmsSlope (0 or less: use the heights as they are), in RG; blue[j * size + i] in B.
+        public static Image NormalsFromHeight(double[] heights, int size, double rmsSlope, float[] blue)
         {
             if (heights.Length != size * size) throw new ArgumentException($"a {size}x{size} height field needs {size * size} values, got {heights.Length}");
+            if (blue.Length != heights.Length) throw new ArgumentException($"a {size}x{size} map needs {size * size} blue values, got {blue.Length}");
             var du = new double[heights.Length];
             var dv = new double[heights.Length];
             double sumSquares = 0;
@@ -137,19 +144,24 @@ namespace SailingPlus.ARWater.Tools.Textures
                 for (int i = 0; i < size; i++)
                 {
                     int k = j * size + i;
-                    double x = -du[k] * scale, y = -dv[k] * scale, z = 1;
-                    double length = Math.Sqrt(x * x + y * y + z * z);
-                    image.SetPixel(i, row, (float)(x / length * 0.5 + 0.5), (float)(y / length * 0.5 + 0.5), (float)(z / length * 0.5 + 0.5), 1f);
+                    // Slopes beyond 1 (45 degrees) are clipped: the shipped ripples stay far below (a test checks).
+                    double x = Math.Clamp(-du[k] * scale, -1, 1), y = Math.Clamp(-dv[k] * scale, -1, 1);
+                    image.SetPixel(i, row, (float)(x * 0.5 + 0.5), (float)(y * 0.5 + 0.5), blue[k], 1f);
                 }
             }
             return image;
         }
 
-        // The tangent-space normal the shader unpacks from texel (i, j), j counted from the bottom.
+        // The unit tangent-space normal the shader makes of texel (i, j), j counted from the bottom
+        // (ARWaterUnpackNormalRG at strength 1, normalised).
         public static (double x, double y, double z) Decode(Image normalMap, int i, int j)
         {
             var p = normalMap.GetPixel(i, Texels.Row(normalMap, j));
-            return (p.r * 2.0 - 1.0, p.g * 2.0 - 1.0, p.b * 2.0 - 1.0);
+            double x = p.r * 2.0 - 1.0, y = p.g * 2.0 - 1.0, length = Math.Sqrt(x * x + y * y + 1.0);
+            return (x / length, y / length, 1.0 / length);
         }
+
+        // The caustics the shader reads from texel (i, j): the blue channel.
+        public static double Caustics(Image normalMap, int i, int j) => normalMap.GetPixel(i, Texels.Row(normalMap, j)).b;
     }
 }

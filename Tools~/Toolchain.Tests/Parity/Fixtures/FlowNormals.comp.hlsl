@@ -1,10 +1,9 @@
-// Parity wrapper for FlowNormals.hlsl and FlowCaustics.hlsl, which sample textures and include URP's Core.hlsl (the
-// stand-in here): runs ARWaterFlowNormalTS (20, with the flow map sampled at the record's UV), ARWaterSampleFlowCaustics (22, the normal map bound as its
-// caustic map: it reads R) or the flow's motion of the normal-map UV (29) on every record of _In with the maps the C# side binds.
+// Parity wrapper for FlowNormals.hlsl, which samples textures and includes URP's Core.hlsl (the stand-in here): runs
+// ARWaterFlowNormalTS (20, with the flow map sampled at the record's UV: the normal in xyz, the caustics it carries in
+// w) or the flow's motion of the normal-map UV (29) on every record of _In with the maps the C# side binds.
 // A record is 3 float4: (uv, tiling, flowStrength), flowPhase, (jump, flowOffset, normalStrength).
 // The textures have one mip level, so the implicit-LOD sample the function does reads level 0 in a compute stage too.
 #include "Packages/com.sailingplus.arwater/ShaderLibrary/FlowNormals.hlsl"
-#include "Packages/com.sailingplus.arwater/ShaderLibrary/FlowCaustics.hlsl"
 
 cbuffer Parity : register(b0)
 {
@@ -29,11 +28,12 @@ void main(uint3 id : SV_DispatchThreadID)
     float4 a = _In[i], b = _In[i + 1], c = _In[i + 2];
     float4 r = 0;
     if (_Function == 20)
+    {
+        half caustics;
         r.xyz = ARWaterFlowNormalTS(TEXTURE2D_ARGS(_NormalMap, sampler_NormalMap), a.xy, SAMPLE_TEXTURE2D(_FlowMap, sampler_FlowMap, a.xy),
-                                    b, c.xy, a.z, a.w, c.z, c.w);
-    if (_Function == 22)
-        r.x = ARWaterSampleFlowCaustics(TEXTURE2D_ARGS(_NormalMap, sampler_NormalMap), a.xy, SAMPLE_TEXTURE2D(_FlowMap, sampler_FlowMap, a.xy),
-                                        b, c.xy, a.z, a.w, c.z);
+                                    b, c.xy, a.z, a.w, c.z, c.w, caustics);
+        r.w = caustics;
+    }
     if (_Function == 29)
     {
         // How far the water moves its normal-map UV between two phases of one cycle, at mesh UV a.xy of a water

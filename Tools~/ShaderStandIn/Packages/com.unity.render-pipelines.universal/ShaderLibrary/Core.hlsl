@@ -4,7 +4,6 @@
 #define UNIVERSAL_PIPELINE_CORE_INCLUDED
 
 #include "Packages/com.unity.render-pipelines.core/ShaderLibrary/Common.hlsl"
-#include "Packages/com.unity.render-pipelines.core/ShaderLibrary/Packing.hlsl"
 #include "Packages/com.unity.render-pipelines.universal/ShaderLibrary/Input.hlsl"
 
 #define TEXTURE2D_X(textureName) TEXTURE2D(textureName)
