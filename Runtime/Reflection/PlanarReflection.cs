@@ -203,8 +203,9 @@ namespace SailingPlus.ARWater
             // The background plane this reflection draws reads the camera feed, at no more than this texture's size.
             if (LayerRules.IsLayer(_backgroundLayer)) CameraFeedDemand.Report(Time.frameCount, CameraFeedReaders.BackgroundPlane, scale);
             UpdateFormat();
-            // Only the part of the full texture the water reads is rendered, into a texture of that size.
-            RectInt part = ReflectionViewport.Choose(bounds, size, _texturePool.SizeFor(camera));
+            // Only the water's bounds are rendered, into a texture of at most their texels at the full texture's
+            // density.
+            ReflectionViewport.Part part = ReflectionViewport.Choose(bounds, size, _texturePool.SizeFor(camera));
             RenderTexture target = _texturePool.Acquire(camera, part.size, _format, Time.frameCount);
 
             Camera mirror = EnsureCamera();
@@ -218,12 +219,12 @@ namespace SailingPlus.ARWater
             mirror.nearClipPlane = camera.nearClipPlane;
             mirror.farClipPlane = camera.farClipPlane;
             mirror.worldToCameraMatrix = reflected.worldToCamera;
-            mirror.projectionMatrix = ReflectionViewport.Crop(reflected.projection, part, size);
+            mirror.projectionMatrix = ReflectionViewport.Crop(reflected.projection, part.viewport);
 
             beforeReflectionRender?.Invoke(camera, background);
             Render(context, mirror);
             material.SetTexture(ShaderIDs.ReflectionTex, target);
-            material.SetVector(ShaderIDs.ReflectionUVTransform, ReflectionViewport.UVTransform(part, size));
+            material.SetVector(ShaderIDs.ReflectionUVTransform, ReflectionViewport.UVTransform(part.viewport));
         }
 
         static void Render(ScriptableRenderContext context, Camera mirror)

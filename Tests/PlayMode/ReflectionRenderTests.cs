@@ -57,9 +57,9 @@ namespace SailingPlus.ARWater.Tests
             Assert.That(reflection, Is.InstanceOf<RenderTexture>());
             // The part of the full texture the water reads, found in it by the water's UV remap.
             Vector2Int full = ReflectionTextureSize.Compute(_scene.camera.pixelWidth, _scene.camera.pixelHeight, _scene.reflection.textureScale);
-            RectInt part = ExpectedPart(full);
+            ReflectionViewport.Part part = ExpectedPart(full);
             Assert.That(new Vector2Int(reflection.width, reflection.height), Is.EqualTo(part.size));
-            Assert.That(material.GetVector(ShaderIDs.ReflectionUVTransform), Is.EqualTo(ReflectionViewport.UVTransform(part, full)));
+            Assert.That(material.GetVector(ShaderIDs.ReflectionUVTransform), Is.EqualTo(ReflectionViewport.UVTransform(part.viewport)));
             Assert.That(_scene.reflection.lastDecision, Is.EqualTo(ReflectionDecision.Render));
             Assert.That(_scene.reflection.reflectionCamera.gameObject.hideFlags, Is.EqualTo(HideFlags.HideAndDontSave));
             LogAssert.NoUnexpectedReceived();
@@ -67,7 +67,7 @@ namespace SailingPlus.ARWater.Tests
 
         // What the water covers of this camera's view (the package's ScreenBounds, grown by the reflection distortion)
         // as the part of the full reflection texture to render.
-        RectInt ExpectedPart(Vector2Int full)
+        ReflectionViewport.Part ExpectedPart(Vector2Int full)
         {
             _scene.water.GetCorners(out Vector3 c0, out Vector3 c1, out Vector3 c2, out Vector3 c3);
             Camera camera = _scene.camera;
@@ -89,17 +89,20 @@ namespace SailingPlus.ARWater.Tests
             Material material = _scene.water.runtimeMaterial;
             Texture reflection = material.GetTexture(ShaderIDs.ReflectionTex);
             Vector2Int full = ReflectionTextureSize.Compute(_scene.camera.pixelWidth, _scene.camera.pixelHeight, _scene.reflection.textureScale);
-            RectInt part = ExpectedPart(full);
+            ReflectionViewport.Part part = ExpectedPart(full);
             Assert.That(reflection.width * reflection.height, Is.LessThan(full.x * full.y / 4), "a small part of the full texture");
             Assert.That(new Vector2Int(reflection.width, reflection.height), Is.EqualTo(part.size));
+            // At most the bounds' texels at the full texture's density.
+            Assert.That(part.size.x, Is.LessThanOrEqualTo(part.viewport.width * full.x));
+            Assert.That(part.size.y, Is.LessThanOrEqualTo(part.viewport.height * full.y));
             Vector4 transform = material.GetVector(ShaderIDs.ReflectionUVTransform);
-            Assert.That(transform, Is.EqualTo(ReflectionViewport.UVTransform(part, full)));
+            Assert.That(transform, Is.EqualTo(ReflectionViewport.UVTransform(part.viewport)));
             // The mirror camera's projection draws into that part what the full one draws there.
             Camera mirror = _scene.reflection.reflectionCamera;
             Assert.That(mirror.targetTexture, Is.SameAs(reflection));
             Assert.That(ReflectionSetup.TryCompute(_scene.camera.worldToCameraMatrix, _scene.camera.projectionMatrix, _scene.water.center,
                 _scene.water.up, _scene.reflection.clipPlaneOffset, out ReflectionView reflected), Is.True);
-            Matrix4x4 expected = ReflectionViewport.Crop(reflected.projection, part, full);
+            Matrix4x4 expected = ReflectionViewport.Crop(reflected.projection, part.viewport);
             for (int i = 0; i < 16; i++)
                 Assert.That(mirror.projectionMatrix[i], Is.EqualTo(expected[i]).Within(1e-5f), "projection element " + i);
 

@@ -137,17 +137,24 @@ namespace SailingPlus.ARWater.Tools.Tests.Bench
 {
     public class ReflectionBoundsBenchTests
     {
+        // Texels drawn outside the bounds, through the remap: a 4 x 4 texture covering the view's x 0.5..1, y 0..0.5
+        // (xy 2, 2, zw -1, 0); bounds x 0.5..0.75, y 0..0.25 hold its bottom left 2 x 2 texels. Planted: rows read
+        // top-down (the top texel counted as inside), or the remap applied forwards instead of backwards, fail here.
         [Test]
-        public void PixelsInsideTheBoundsAreCountedWithYUp()
+        public void TexelsDrawnOutsideTheBoundsAreFoundThroughTheRemap()
         {
-            // 4 x 4, drawn pixels at image rows 0 (top) and 3 (bottom), column 1.
             var image = new Images.Image(4, 4);
-            image.Pixels[(0 * 4 + 1) * 4 + 3] = 1f;
-            image.Pixels[(3 * 4 + 1) * 4 + 3] = 1f;
-            // The bottom half (y up 0..2) holds only the bottom one (planted: rows read top-down count the top one).
-            Assert.That(FrameBench.CoveredPixelsIn(image, UnityEngine.Rect.MinMaxRect(0f, 0f, 4f, 2f)), Is.EqualTo(1));
-            Assert.That(FrameBench.CoveredPixelsIn(image, UnityEngine.Rect.MinMaxRect(0f, 0f, 4f, 4f)), Is.EqualTo(2));
-            Assert.That(FrameBench.CoveredPixelsIn(image, UnityEngine.Rect.MinMaxRect(2f, 0f, 4f, 4f)), Is.EqualTo(0));
+            void Draw(int x, int row) => image.Pixels[(row * 4 + x) * 4 + 3] = 1f;
+            Draw(1, 3);   // bottom row (v 0..0.25 of the texture): inside
+            Draw(0, 2);   // second row from the bottom: inside
+            Draw(1, 0);   // top row: outside
+            Draw(2, 3);   // third column (u 0.5..0.75 of the texture = view x 0.75..0.875): outside
+            var transform = new UnityEngine.Vector4(2f, 2f, -1f, 0f);
+            var full = new UnityEngine.Vector2Int(8, 8);
+            Assert.That(FrameBench.CoveredOutside(image, transform, UnityEngine.Rect.MinMaxRect(0.5f, 0f, 0.75f, 0.25f), full), Is.EqualTo(2));
+            Assert.That(FrameBench.CoveredOutside(image, transform, UnityEngine.Rect.MinMaxRect(0.5f, 0f, 1f, 0.5f), full), Is.EqualTo(0), "the whole texture's viewport");
+            // A bounds a hundredth of a full texel smaller than a texel's edge: that texel reaches outside.
+            Assert.That(FrameBench.CoveredOutside(image, transform, UnityEngine.Rect.MinMaxRect(0.5f, 0f, 1f, 0.5f - 0.01f / 8f), full), Is.EqualTo(1));
         }
 
         [Test]
@@ -161,17 +168,21 @@ namespace SailingPlus.ARWater.Tools.Tests.Bench
             {
                 Assert.That(p.WaterInView, Is.True, p.Pose);
                 Assert.That(p.TextureWidth, Is.EqualTo(32), p.Pose);
-                Assert.That(p.PixelsDrawnInBounds, Is.LessThanOrEqualTo(p.PixelsDrawn).And.LessThanOrEqualTo(p.BoundsPixels), p.Pose);
-                // PlanarReflection rendered a part holding the water's bounds, and drew nothing outside that part.
-                Assert.That(p.Part.xMin, Is.LessThanOrEqualTo((int)p.WaterPixels.xMin), p.Pose);
-                Assert.That(p.Part.yMin, Is.LessThanOrEqualTo((int)p.WaterPixels.yMin), p.Pose);
-                Assert.That(p.Part.xMax, Is.GreaterThanOrEqualTo((int)p.WaterPixels.xMax), p.Pose);
-                Assert.That(p.Part.yMax, Is.GreaterThanOrEqualTo((int)p.WaterPixels.yMax), p.Pose);
-                Assert.That(p.PixelsDrawn, Is.LessThanOrEqualTo(p.PartPixels), p.Pose);
+                // PlanarReflection drew nothing outside the water's bounds (planted: a texel of padding fails here), it
+                // rendered exactly them, at most their texels.
+                Assert.That(p.PixelsDrawnOutsideBounds, Is.Zero, p.Pose);
+                Assert.That(p.Viewport.xMin, Is.EqualTo(p.WaterViewport.xMin).Within(1e-5f), p.Pose);
+                Assert.That(p.Viewport.yMin, Is.EqualTo(p.WaterViewport.yMin).Within(1e-5f), p.Pose);
+                Assert.That(p.Viewport.xMax, Is.EqualTo(p.WaterViewport.xMax).Within(1e-5f), p.Pose);
+                Assert.That(p.Viewport.yMax, Is.EqualTo(p.WaterViewport.yMax).Within(1e-5f), p.Pose);
+                Assert.That(p.PixelsDrawn, Is.GreaterThan(0).And.LessThanOrEqualTo(p.PartPixels), p.Pose);
+                Assert.That(p.PartPixels, Is.LessThanOrEqualTo(p.BoundsTexels + 1e-3), p.Pose);
+                Assert.That(p.DensityX, Is.LessThanOrEqualTo(1.0 + 1e-5).And.GreaterThan(0.5), p.Pose);
+                Assert.That(p.DensityY, Is.LessThanOrEqualTo(1.0 + 1e-5).And.GreaterThan(0.5), p.Pose);
             }
-            // From far away the water is a small part of the view, and only about that part is rendered.
+            // From far away the water is a small part of the view, and only that part is rendered.
             var far = poses.Single(p => p.Pose == "far");
-            Assert.That(far.BoundsPixels, Is.LessThan(32 * 64 / 2));
+            Assert.That(far.BoundsTexels, Is.LessThan(32 * 64 / 2));
             Assert.That(far.PartPixels, Is.LessThan(32 * 64 / 2));
         }
     }

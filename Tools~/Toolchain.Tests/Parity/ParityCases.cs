@@ -301,13 +301,16 @@ namespace SailingPlus.ARWater.Tools.Tests.Parity
             r => Expected.Of(ShaderReference.ReflectionCover(r[0], r[1])));
 
         // The package's own remap (ReflectionViewport.TextureUV) of screen UVs inside, on the edges of and beyond the
-        // parts it renders: the whole texture, a centred part, one at a corner, a one-texel sliver.
+        // viewports it renders: the whole texture, a centred one, one at a corner, a sliver of a texel of 540 x 1200.
         public static ParityCase ReflectionTextureUV()
         {
-            var full = new UnityEngine.Vector2Int(540, 1200);
-            var parts = new[] { new UnityEngine.RectInt(0, 0, 540, 1200), new UnityEngine.RectInt(68, 300, 340, 525), new UnityEngine.RectInt(476, 1125, 64, 75), new UnityEngine.RectInt(17, 600, 1, 1) };
+            var parts = new[]
+            {
+                new UnityEngine.Rect(0f, 0f, 1f, 1f), UnityEngine.Rect.MinMaxRect(0.126f, 0.25f, 0.755f, 0.6875f),
+                UnityEngine.Rect.MinMaxRect(0.8814f, 0.9375f, 1f, 1f), new UnityEngine.Rect(17f / 540f, 0.5f, 1f / 540f, 1f / 1200f),
+            };
             var records = (from part in parts
-                           let t = ReflectionViewport.UVTransform(part, full)
+                           let t = ReflectionViewport.UVTransform(part)
                            from u in Each(-0.1f, 0f, 0.126f, 0.5f, 0.999f, 1f)
                            from v in Each(0f, 0.25f, 0.5001f, 0.9375f, 1f, 1.2f)
                            select R(u, v, 0f, 0f, t.x, t.y, t.z, t.w)).ToList();

@@ -197,7 +197,9 @@ namespace SailingPlus.ARWater.Tools.Bench
             sb.Append(PerformanceMarkdown.EstimateSection(r)).Append('\n');
             sb.Append("Next to the paper's Table 1 (").Append(PaperTable1.Device).Append(", 30 fps cap):\n");
             sb.Append(PerformanceMarkdown.ComparisonTable(r)).Append('\n');
-            sb.Append(PerformanceMarkdown.DistortionSection(r));
+            sb.Append(PerformanceMarkdown.DistortionSection(r)).Append('\n');
+            sb.Append("Reflection only where the water is:\n");
+            sb.Append(PerformanceMarkdown.ReflectionBoundsSection(r));
             return sb.ToString();
         }
 

@@ -33,19 +33,24 @@ namespace SailingPlus.ARWater.Tools.Bench
         }
     }
 
-    // The planar reflection at one pose: what the pass draws today, and the water's part of the view it would need.
+    // The planar reflection at one pose: what the pass drew, and the water's part of the view it needs.
     public sealed class ReflectionAtPose
     {
         public string Pose;
         public int TextureWidth, TextureHeight;      // the full reflection texture; 0: the reflection was skipped (Note says why)
-        public UnityEngine.RectInt Part;             // the part of it PlanarReflection rendered (ReflectionViewport)
+        public UnityEngine.Rect Viewport;            // what PlanarReflection rendered, in the view ([0,1], y up), from the water's remap
+        public UnityEngine.Vector2Int PartSize;      // into a texture of this size (ReflectionViewport.Choose)
         public long PixelsDrawn;                     // coverage of the reflection pass
-        public long PixelsDrawnInBounds;             // of those, inside the water's bounds
-        public long PartPixels => (long)Part.width * Part.height;
+        public long PixelsDrawnOutsideBounds;        // of those, texels whose area, taken back through the remap, reaches outside the bounds
         public bool WaterInView;
-        public UnityEngine.Rect WaterPixels;         // the water's screen bounds in the texture's pixels
+        public UnityEngine.Rect WaterViewport;       // the water's screen bounds ([0,1], y up; ScreenBounds)
         public string Note;
-        public long BoundsPixels => WaterInView ? (long)WaterPixels.width * (long)WaterPixels.height : 0;
+        public long PartPixels => (long)PartSize.x * PartSize.y;
+        // The bounds' texels at the full texture's density (not rounded).
+        public double BoundsTexels => WaterInView ? WaterViewport.width * (double)TextureWidth * WaterViewport.height * TextureHeight : 0.0;
+        // Texels rendered per texel of the full texture over the rendered viewport, per axis (1: the configured density).
+        public double DensityX => Viewport.width > 0f ? PartSize.x / (Viewport.width * (double)TextureWidth) : double.NaN;
+        public double DensityY => Viewport.height > 0f ? PartSize.y / (Viewport.height * (double)TextureHeight) : double.NaN;
     }
 
     // The machine the numbers come from.

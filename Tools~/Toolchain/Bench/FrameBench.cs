@@ -103,16 +103,17 @@ namespace SailingPlus.ARWater.Tools.Bench
                 s.Capture = Captures.Reflection;
                 var frame = renderer.Render(s);
                 var at = new ReflectionAtPose { Pose = pose.Name, WaterInView = frame.WaterInView, Note = frame.ReflectionNote };
-                if (frame.ReflectionRendered && frame.Reflection != null)
+                if (frame.ReflectionRendered && frame.ReflectionTexture != null)
                 {
                     at.TextureWidth = frame.ReflectionFullSize.x;
                     at.TextureHeight = frame.ReflectionFullSize.y;
-                    at.Part = frame.ReflectionPart;
-                    at.PixelsDrawn = CoveredPixels(frame.Reflection);
+                    at.Viewport = frame.ReflectionViewport;
+                    at.PartSize = new UnityEngine.Vector2Int(frame.ReflectionTexture.Width, frame.ReflectionTexture.Height);
+                    at.PixelsDrawn = CoveredPixels(frame.ReflectionTexture);
                     if (frame.WaterInView)
                     {
-                        at.WaterPixels = ScreenBounds.ToPixels(frame.WaterViewport, at.TextureWidth, at.TextureHeight);
-                        at.PixelsDrawnInBounds = CoveredPixelsIn(frame.Reflection, at.WaterPixels);
+                        at.WaterViewport = frame.WaterViewport;
+                        at.PixelsDrawnOutsideBounds = CoveredOutside(frame.ReflectionTexture, frame.ReflectionUVTransform, frame.WaterViewport, frame.ReflectionFullSize);
                     }
                 }
                 list.Add(at);
@@ -120,16 +121,26 @@ namespace SailingPlus.ARWater.Tools.Bench
             return list;
         }
 
-        // CoveredPixels within a rectangle of texture pixels (y up, as the viewport; the image's row 0 is the top):
-        // what a pass scissored to it would draw.
-        public static long CoveredPixelsIn(Images.Image image, UnityEngine.Rect pixels)
+        // The covered texels of a rendered reflection texture (rows top first) whose area, taken back to the view
+        // through the water's remap (uv' = uv * xy + zw), reaches outside bounds ([0,1], y up) by more than a
+        // thousandth of a texel of the full texture: what the pass drew that the water does not need.
+        public static long CoveredOutside(Images.Image texture, UnityEngine.Vector4 transform, UnityEngine.Rect bounds, UnityEngine.Vector2Int fullSize)
         {
+            double tx = 1e-3 / Math.Max(fullSize.x, 1), ty = 1e-3 / Math.Max(fullSize.y, 1);
+            double Back(double textureUV, float scale, float offset) => (textureUV - offset) / scale;
             long n = 0;
-            int x0 = Math.Max(0, (int)pixels.xMin), x1 = Math.Min(image.Width, (int)pixels.xMax);
-            int y0 = Math.Max(0, (int)pixels.yMin), y1 = Math.Min(image.Height, (int)pixels.yMax);
-            for (int y = y0; y < y1; y++)
-                for (int x = x0; x < x1; x++)
-                    if (image[x, image.Height - 1 - y, 3] > 0.5f) n++;
+            for (int y = 0; y < texture.Height; y++)
+            {
+                // Image row y is texture v from 1 - (y + 1) / h to 1 - y / h.
+                double v0 = Back(1.0 - (y + 1.0) / texture.Height, transform.y, transform.w), v1 = Back(1.0 - (double)y / texture.Height, transform.y, transform.w);
+                bool rowOutside = Math.Min(v0, v1) < bounds.yMin - ty || Math.Max(v0, v1) > bounds.yMax + ty;
+                for (int x = 0; x < texture.Width; x++)
+                {
+                    if (!(texture[x, y, 3] > 0.5f)) continue;
+                    double u0 = Back((double)x / texture.Width, transform.x, transform.z), u1 = Back((x + 1.0) / texture.Width, transform.x, transform.z);
+                    if (rowOutside || Math.Min(u0, u1) < bounds.xMin - tx || Math.Max(u0, u1) > bounds.xMax + tx) n++;
+                }
+            }
             return n;
         }
 
@@ -222,13 +233,13 @@ namespace SailingPlus.ARWater.Tools.Bench
                     t.RippleSourcePasses = frame.RippleSourcePasses;
                     if (c.ReflectionPass)
                     {
-                        if (frame.ReflectionRendered && frame.Reflection != null)
+                        if (frame.ReflectionRendered && frame.ReflectionTexture != null)
                         {
-                            t.ReflectionWidth = frame.ReflectionPart.width;
-                            t.ReflectionHeight = frame.ReflectionPart.height;
+                            t.ReflectionWidth = frame.ReflectionTexture.Width;
+                            t.ReflectionHeight = frame.ReflectionTexture.Height;
                             t.ReflectionFullWidth = frame.ReflectionFullSize.x;
                             t.ReflectionFullHeight = frame.ReflectionFullSize.y;
-                            t.ReflectionPixelsDrawn = CoveredPixels(frame.Reflection);
+                            t.ReflectionPixelsDrawn = CoveredPixels(frame.ReflectionTexture);
                         }
                         else
                         {

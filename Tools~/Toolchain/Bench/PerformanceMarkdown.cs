@@ -222,26 +222,33 @@ namespace SailingPlus.ARWater.Tools.Bench
         public static string ReflectionBoundsSection(BenchResult r)
         {
             var sb = new StringBuilder();
-            sb.Append("`PlanarReflection` renders only the part of its texture the water samples (`ReflectionViewport`): the water's " +
+            sb.Append("`PlanarReflection` renders only the part of the view the water samples (`ReflectionViewport`): exactly the water's " +
                       "screen bounds (`ScreenBounds.TryCompute`: the water quad clipped to the main camera's view, grown by the material's " +
-                      "`_ReflectionDistortion`, the largest offset of the reflection lookup), one texel of padding, its size snapped up to " +
-                      $"1/{ReflectionViewport.GridCells} of the full texture per axis, rendered into a texture of that size with the projection " +
-                      "cropped to it; `Water.shader` remaps its screen UV with `_ReflectionUVTransform`. Per pose of the preview, `reflection` " +
-                      "configuration: the part rendered against the water's bounds, the pixels the pass draws (coverage) and how many of " +
-                      "them lie outside the bounds (the padding and the snapping).\n\n");
+                      "`_ReflectionDistortion`, the largest offset of the reflection lookup), with the projection cropped to them, into a " +
+                      "texture of at most their texels at the configured density (Texture Scale of the camera), its size snapped down to " +
+                      $"{ReflectionViewport.StepsPerOctave} steps per octave and kept while it fits (at most " +
+                      $"{F(100.0 * ReflectionViewport.MaximumDensityLoss, 2)} % fewer texels per axis, and two texels); `Water.shader` remaps its " +
+                      "screen UV with `_ReflectionUVTransform`, and the texture clamps at its edges. Per pose of the preview, `reflection` " +
+                      "configuration: the viewport rendered (from the remap the water got) and the texture's size against the water's bounds " +
+                      "in texels of the full texture, the pixels the pass draws (coverage), how many of them lie outside the bounds (each " +
+                      "drawn texel's area taken back to the view through the remap, counted when it reaches outside the bounds), the " +
+                      "texels rendered over the bounds' texels at the configured density (not rounded), and the texel density per axis " +
+                      "against the configured one.\n\n");
             if (r.ReflectionByPose.Count == 0) { sb.Append("Not measured in this run (no frames).\n"); return sb.ToString(); }
-            var t = new MarkdownTable("pose", "full texture", "part rendered (px)", "part pixels>", "water's bounds (px)", "bounds pixels>",
-                "pixels drawn>", "drawn outside the bounds>", "part / bounds>");
+            var t = new MarkdownTable("pose", "full texture", "viewport rendered (texels)", "texture rendered", "part pixels>", "water's bounds (texels)",
+                "bounds texels>", "pixels drawn>", "drawn outside the bounds>", "part / bounds>", "texel density (x, y)");
+            string Span(UnityEngine.Rect v, int w, int h) => $"x {F(v.xMin * w, 1)}..{F(v.xMax * w, 1)}, y {F(v.yMin * h, 1)}..{F(v.yMax * h, 1)}";
             foreach (var p in r.ReflectionByPose)
             {
-                if (p.TextureWidth == 0) { t.Add(p.Pose, "skipped: " + (p.Note ?? "not rendered"), None, None, None, None, None, None, None); continue; }
+                if (p.TextureWidth == 0) { t.Add(p.Pose, "skipped: " + (p.Note ?? "not rendered"), None, None, None, None, None, None, None, None, None); continue; }
                 long total = (long)p.TextureWidth * p.TextureHeight;
-                string part = $"x {I(p.Part.xMin)}..{I(p.Part.xMax)}, y {I(p.Part.yMin)}..{I(p.Part.yMax)}";
-                string rect = p.WaterInView ? $"x {I((int)p.WaterPixels.xMin)}..{I((int)p.WaterPixels.xMax)}, y {I((int)p.WaterPixels.yMin)}..{I((int)p.WaterPixels.yMax)}" : "not in view";
-                t.Add(p.Pose, $"{p.TextureWidth}x{p.TextureHeight}", part, $"{I(p.PartPixels)} ({F(100.0 * p.PartPixels / total, 1)} %)", rect,
-                    $"{I(p.BoundsPixels)} ({F(100.0 * p.BoundsPixels / total, 1)} %)", I(p.PixelsDrawn),
-                    p.WaterInView ? I(p.PixelsDrawn - p.PixelsDrawnInBounds) : None,
-                    p.BoundsPixels > 0 ? F((double)p.PartPixels / p.BoundsPixels, 2) : None);
+                t.Add(p.Pose, $"{p.TextureWidth}x{p.TextureHeight}", Span(p.Viewport, p.TextureWidth, p.TextureHeight), $"{p.PartSize.x}x{p.PartSize.y}",
+                    $"{I(p.PartPixels)} ({F(100.0 * p.PartPixels / total, 1)} %)",
+                    p.WaterInView ? Span(p.WaterViewport, p.TextureWidth, p.TextureHeight) : "not in view",
+                    p.WaterInView ? $"{I((long)Math.Round(p.BoundsTexels))} ({F(100.0 * p.BoundsTexels / total, 1)} %)" : None, I(p.PixelsDrawn),
+                    p.WaterInView ? I(p.PixelsDrawnOutsideBounds) : None,
+                    p.BoundsTexels > 0 ? F(p.PartPixels / p.BoundsTexels, 3) : None,
+                    $"{F(p.DensityX, 3)}, {F(p.DensityY, 3)}");
             }
             sb.Append(t);
             return sb.ToString();

@@ -188,15 +188,17 @@ namespace SailingPlus.ARWater.Tools.Preview
         public Image CameraImage;
         public Image Depth;              // RGB = millimetres / 65535 (0 = no depth), as a 16-bit PNG stores it
         public Image CameraFeed;
-        public Image Reflection;         // the reflection as the water reads it: the rendered part in the full texture
+        public Image Reflection;         // the reflection as the water reads it: the rendered part resampled into the full texture
+        public Image ReflectionTexture;  // the texture PlanarReflection rendered, as it is (rows top first)
         public Image OpaqueTexture;
         public float[] CausticsLayer;    // linear RGBA per pixel, rows top first: what the caustics fragments output
         public UnityCamera Camera;
         public bool ReflectionRendered;
-        // The reflection texture PlanarReflection rendered (Reflection) is ReflectionPart of a full texture of
-        // ReflectionFullSize (ReflectionViewport): the part the water reads.
+        // The reflection texture PlanarReflection rendered (ReflectionTexture) covers ReflectionViewport ([0,1], y up,
+        // from the remap the water got) of a full texture of ReflectionFullSize (ReflectionViewport.Choose).
         public UnityEngine.Vector2Int ReflectionFullSize;
-        public UnityEngine.RectInt ReflectionPart;
+        public UnityEngine.Rect ReflectionViewport;
+        public UnityEngine.Vector4 ReflectionUVTransform;
         public string ReflectionNote;    // why the planar reflection was skipped, if it was
         public CameraFeedReaders FeedReaders;   // what read the camera-feed copy (None: ARCameraFeed skipped it)
         public float FeedScale;                  // the copy's scale for those readers (CameraFeedDemand.Scale)

@@ -41,6 +41,7 @@ namespace SailingPlus.ARWater.Tools.Preview
         public Effects Effects;                   // WaterSurface.effects: what runs of what the effects panel chose
         public EnvironmentDepthLevel DepthLevel;        // what ARWaterDepth (or the stills, standing in for it) published for the AR camera
         public float ReflectionScale;             // PlanarReflection.textureScale
+        public Vector2Int ReflectionFullSize;     // the full reflection texture for the AR camera, as PlanarReflection sizes it
         public UMaterial Water;                   // WaterSurface.runtimeMaterial as the AR camera rendered with it
         public UMaterial Caustics;                // CausticsPlane.runtimeMaterial (drawn only in the plane mode)
         public bool CausticsPlaneDrawn;
@@ -142,6 +143,8 @@ namespace SailingPlus.ARWater.Tools.Preview
                 };
                 frame.DepthLevel = EnvironmentDepth.For(arCamera);
                 frame.ReflectionScale = reflection.textureScale;
+                frame.ReflectionFullSize = ReflectionTextureSize.Compute(arCamera.pixelWidth, arCamera.pixelHeight,
+                    ReflectionTextureRules.EffectiveScale(reflection.textureScale, runs.maximumReflectionScale));
                 frame.Water = water.runtimeMaterial != null ? new UMaterial(water.runtimeMaterial) : null;
                 frame.Reflection = reflection.lastDecision;
                 foreach (RenderedCamera c in _recorder.Cameras)

@@ -313,11 +313,12 @@ namespace SailingPlus.ARWater.Tools.Preview
                     });
                     water.SetTexture("_ReflectionTex", _targets.Reflection);
                     result.ReflectionRendered = true;
-                    // Where that part lies in the full texture, from the remap the water got (ReflectionViewport.UVTransform).
+                    // Where that texture lies in the view, from the remap the water got (ReflectionViewport.UVTransform:
+                    // uv' = uv * xy + zw maps the viewport onto [0,1]).
                     float[] uv = water.Get("_ReflectionUVTransform");
-                    int pw = _targets.Reflection.Width, ph = _targets.Reflection.Height;
-                    result.ReflectionFullSize = new Vector2Int((int)Math.Round(uv[0] * pw), (int)Math.Round(uv[1] * ph));
-                    result.ReflectionPart = new RectInt((int)Math.Round(-uv[2] * pw), (int)Math.Round(-uv[3] * ph), pw, ph);
+                    result.ReflectionUVTransform = new Vector4(uv[0], uv[1], uv[2], uv[3]);
+                    result.ReflectionViewport = new Rect(-uv[2] / uv[0], -uv[3] / uv[1], 1f / uv[0], 1f / uv[1]);
+                    result.ReflectionFullSize = package.ReflectionFullSize;
                 }
                 else
                 {
@@ -393,8 +394,11 @@ namespace SailingPlus.ARWater.Tools.Preview
             if ((settings.Capture & Captures.CameraImage) != 0) result.CameraImage = ReadSrgbImage(_targets.CameraImage, true);
             if ((settings.Capture & Captures.CameraFeed) != 0) result.CameraFeed = ReadSrgbImage(_targets.Feed, true);
             if ((settings.Capture & Captures.Reflection) != 0)
-                result.Reflection = result.ReflectionRendered ? InFullTexture(ReadLinearImage(_targets.Reflection), result.ReflectionPart, result.ReflectionFullSize)
-                    : ReadLinearImage(_targets.Reflection);
+            {
+                result.ReflectionTexture = ReadLinearImage(_targets.Reflection);
+                result.Reflection = result.ReflectionRendered ? InFullTexture(result.ReflectionTexture, result.ReflectionUVTransform, result.ReflectionFullSize)
+                    : result.ReflectionTexture;
+            }
             if ((settings.Capture & Captures.OpaqueTexture) != 0 && settings.OpaqueTexture) result.OpaqueTexture = ReadLinearImage(_targets.Opaque);
             timings.Add(new PassTiming("readback", sw.Elapsed.TotalMilliseconds));
 
@@ -832,16 +836,27 @@ namespace SailingPlus.ARWater.Tools.Preview
 
         // The rendered part of the reflection placed in the full texture it is part of (transparent black elsewhere): the
         // texture as the water's screen UV reads it. Rows top first; the part's rectangle is y up.
-        static Image InFullTexture(Image part, RectInt rect, Vector2Int full)
+        // The part (rows top first) where the full texture's texels read it: each texel centre through the water's
+        // remap, sampled bilinearly with clamping as the water samples it; texels outside the part stay empty.
+        static Image InFullTexture(Image part, Vector4 transform, Vector2Int full)
         {
             var image = new Image(full.x, full.y);
-            int top = full.y - rect.y - rect.height;
-            for (int y = 0; y < part.Height; y++)
-                for (int x = 0; x < part.Width; x++)
+            for (int fy = 0; fy < full.y; fy++)
+                for (int fx = 0; fx < full.x; fx++)
                 {
-                    int fx = rect.x + x, fy = top + y;
-                    if (fx < 0 || fy < 0 || fx >= full.x || fy >= full.y) continue;
-                    for (int c = 0; c < 4; c++) image[fx, fy, c] = part[x, y, c];
+                    Vector2 uv = ReflectionViewport.TextureUV(new Vector2((fx + 0.5f) / full.x, 1f - (fy + 0.5f) / full.y), transform);
+                    if (!(uv.x >= 0f && uv.x <= 1f && uv.y >= 0f && uv.y <= 1f)) continue;
+                    float px = uv.x * part.Width - 0.5f, py = (1f - uv.y) * part.Height - 0.5f;
+                    int x0 = (int)Math.Floor(px), y0 = (int)Math.Floor(py);
+                    float tx = px - x0, ty = py - y0;
+                    int xa = Math.Clamp(x0, 0, part.Width - 1), xb = Math.Clamp(x0 + 1, 0, part.Width - 1);
+                    int ya = Math.Clamp(y0, 0, part.Height - 1), yb = Math.Clamp(y0 + 1, 0, part.Height - 1);
+                    for (int c = 0; c < 4; c++)
+                    {
+                        float top = part[xa, ya, c] + (part[xb, ya, c] - part[xa, ya, c]) * tx;
+                        float bottom = part[xa, yb, c] + (part[xb, yb, c] - part[xa, yb, c]) * tx;
+                        image[fx, fy, c] = top + (bottom - top) * ty;
+                    }
                 }
             return image;
         }
