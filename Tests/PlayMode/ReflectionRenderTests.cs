@@ -112,6 +112,48 @@ namespace SailingPlus.ARWater.Tests
             LogAssert.NoUnexpectedReceived();
         }
 
+        // A camera moving back and forth across a step of the texture's size keeps its reflection texture: the size
+        // rendered stays while it still fits the bounds and is at most a step under the snapped one. Planted: no
+        // hysteresis (always the snapped size) creates a texture at every move.
+        [UnityTest]
+        public IEnumerator APoseMovingBackAndForthKeepsItsReflectionTexture()
+        {
+            _scene = WaterScene.Create(_shader, new Vector3(0f, 6f, -6f));
+            WaterScene.ExpectRefractionSourceLine();
+            yield return Frames(3);
+            Material material = _scene.water.runtimeMaterial;
+            Texture first = material.GetTexture(ShaderIDs.ReflectionTex);
+            Assert.That(first, Is.InstanceOf<RenderTexture>());
+            Vector2Int full = ReflectionTextureSize.Compute(_scene.camera.pixelWidth, _scene.camera.pixelHeight, _scene.reflection.textureScale);
+            Vector2Int size = new Vector2Int(first.width, first.height);
+            Assert.That(size, Is.EqualTo(ExpectedPart(full).size));
+
+            // The smallest move closer that the snapped size steps up for (the current size still fits those bounds).
+            Transform t = _scene.camera.transform;
+            Vector3 here = t.position, closer = here;
+            for (int i = 1; i <= 200; i++)
+            {
+                t.position = here + t.forward * (0.002f * i);
+                ReflectionViewport.Part fresh = ExpectedPart(full);
+                if (fresh.size != size)
+                {
+                    bool fits = size.x <= fresh.viewport.width * full.x && size.y <= fresh.viewport.height * full.y;
+                    if (fits) closer = t.position;
+                    break;
+                }
+            }
+            t.position = here;
+            Assert.That(closer, Is.Not.EqualTo(here), "no pose a step away found: the check would mean nothing");
+
+            for (int i = 0; i < 4; i++)
+            {
+                t.position = i % 2 == 0 ? closer : here;
+                yield return Frames(1);
+                Assert.That(material.GetTexture(ShaderIDs.ReflectionTex), Is.SameAs(first), "move " + i);
+            }
+            LogAssert.NoUnexpectedReceived();
+        }
+
         // By default the reflection texture has alpha (RGBA8, sRGB in a linear project): where nothing was mirrored the
         // water shows what is behind it (R11G11B10 has no alpha and would reflect black there).
         [UnityTest]
