@@ -57,9 +57,9 @@ namespace SailingPlus.ARWater.Tests
             Assert.That(reflection, Is.InstanceOf<RenderTexture>());
             // The part of the full texture the water reads, found in it by the water's UV remap.
             Vector2Int full = ReflectionTextureSize.Compute(_scene.camera.pixelWidth, _scene.camera.pixelHeight, _scene.reflection.textureScale);
-            RectInt part = ExpectedPart(full);
+            ReflectionViewport.Part part = ExpectedPart(full);
             Assert.That(new Vector2Int(reflection.width, reflection.height), Is.EqualTo(part.size));
-            Assert.That(material.GetVector(ShaderIDs.ReflectionUVTransform), Is.EqualTo(ReflectionViewport.UVTransform(part, full)));
+            Assert.That(material.GetVector(ShaderIDs.ReflectionUVTransform), Is.EqualTo(ReflectionViewport.UVTransform(part.viewport)));
             Assert.That(_scene.reflection.lastDecision, Is.EqualTo(ReflectionDecision.Render));
             Assert.That(_scene.reflection.reflectionCamera.gameObject.hideFlags, Is.EqualTo(HideFlags.HideAndDontSave));
             LogAssert.NoUnexpectedReceived();
@@ -67,7 +67,7 @@ namespace SailingPlus.ARWater.Tests
 
         // What the water covers of this camera's view (the package's ScreenBounds, grown by the reflection distortion)
         // as the part of the full reflection texture to render.
-        RectInt ExpectedPart(Vector2Int full)
+        ReflectionViewport.Part ExpectedPart(Vector2Int full)
         {
             _scene.water.GetCorners(out Vector3 c0, out Vector3 c1, out Vector3 c2, out Vector3 c3);
             Camera camera = _scene.camera;
@@ -89,23 +89,68 @@ namespace SailingPlus.ARWater.Tests
             Material material = _scene.water.runtimeMaterial;
             Texture reflection = material.GetTexture(ShaderIDs.ReflectionTex);
             Vector2Int full = ReflectionTextureSize.Compute(_scene.camera.pixelWidth, _scene.camera.pixelHeight, _scene.reflection.textureScale);
-            RectInt part = ExpectedPart(full);
+            ReflectionViewport.Part part = ExpectedPart(full);
             Assert.That(reflection.width * reflection.height, Is.LessThan(full.x * full.y / 4), "a small part of the full texture");
             Assert.That(new Vector2Int(reflection.width, reflection.height), Is.EqualTo(part.size));
+            // At most the bounds' texels at the full texture's density.
+            Assert.That(part.size.x, Is.LessThanOrEqualTo(part.viewport.width * full.x));
+            Assert.That(part.size.y, Is.LessThanOrEqualTo(part.viewport.height * full.y));
             Vector4 transform = material.GetVector(ShaderIDs.ReflectionUVTransform);
-            Assert.That(transform, Is.EqualTo(ReflectionViewport.UVTransform(part, full)));
+            Assert.That(transform, Is.EqualTo(ReflectionViewport.UVTransform(part.viewport)));
             // The mirror camera's projection draws into that part what the full one draws there.
             Camera mirror = _scene.reflection.reflectionCamera;
             Assert.That(mirror.targetTexture, Is.SameAs(reflection));
             Assert.That(ReflectionSetup.TryCompute(_scene.camera.worldToCameraMatrix, _scene.camera.projectionMatrix, _scene.water.center,
                 _scene.water.up, _scene.reflection.clipPlaneOffset, out ReflectionView reflected), Is.True);
-            Matrix4x4 expected = ReflectionViewport.Crop(reflected.projection, part, full);
+            Matrix4x4 expected = ReflectionViewport.Crop(reflected.projection, part.viewport);
             for (int i = 0; i < 16; i++)
                 Assert.That(mirror.projectionMatrix[i], Is.EqualTo(expected[i]).Within(1e-5f), "projection element " + i);
 
             _scene.reflection.enabled = false;
             Assert.That(material.GetVector(ShaderIDs.ReflectionUVTransform), Is.EqualTo(ReflectionViewport.Whole));
             Assert.That(material.GetTexture(ShaderIDs.ReflectionTex), Is.SameAs(Texture2D.blackTexture));
+            LogAssert.NoUnexpectedReceived();
+        }
+
+        // A camera moving back and forth across a step of the texture's size keeps its reflection texture: the size
+        // rendered stays while it still fits the bounds and is at most a step under the snapped one. Planted: no
+        // hysteresis (always the snapped size) creates a texture at every move.
+        [UnityTest]
+        public IEnumerator APoseMovingBackAndForthKeepsItsReflectionTexture()
+        {
+            _scene = WaterScene.Create(_shader, new Vector3(0f, 6f, -6f));
+            WaterScene.ExpectRefractionSourceLine();
+            yield return Frames(3);
+            Material material = _scene.water.runtimeMaterial;
+            Texture first = material.GetTexture(ShaderIDs.ReflectionTex);
+            Assert.That(first, Is.InstanceOf<RenderTexture>());
+            Vector2Int full = ReflectionTextureSize.Compute(_scene.camera.pixelWidth, _scene.camera.pixelHeight, _scene.reflection.textureScale);
+            Vector2Int size = new Vector2Int(first.width, first.height);
+            Assert.That(size, Is.EqualTo(ExpectedPart(full).size));
+
+            // The smallest move closer that the snapped size steps up for (the current size still fits those bounds).
+            Transform t = _scene.camera.transform;
+            Vector3 here = t.position, closer = here;
+            for (int i = 1; i <= 200; i++)
+            {
+                t.position = here + t.forward * (0.002f * i);
+                ReflectionViewport.Part fresh = ExpectedPart(full);
+                if (fresh.size != size)
+                {
+                    bool fits = size.x <= fresh.viewport.width * full.x && size.y <= fresh.viewport.height * full.y;
+                    if (fits) closer = t.position;
+                    break;
+                }
+            }
+            t.position = here;
+            Assert.That(closer, Is.Not.EqualTo(here), "no pose a step away found: the check would mean nothing");
+
+            for (int i = 0; i < 4; i++)
+            {
+                t.position = i % 2 == 0 ? closer : here;
+                yield return Frames(1);
+                Assert.That(material.GetTexture(ShaderIDs.ReflectionTex), Is.SameAs(first), "move " + i);
+            }
             LogAssert.NoUnexpectedReceived();
         }
 
