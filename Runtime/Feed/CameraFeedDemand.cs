@@ -77,20 +77,22 @@ namespace SailingPlus.ARWater
 
         static bool Within(int frame, int since) => since != int.MinValue && frame - since >= 0 && frame - since <= GraceFrames;
 
-        // The analytic reflection's share of the configured scale: it reads the image through the Fresnel weight and the
-        // ripples, so half the copy's size changes under 1 % of a phone-size frame by more than 2/255 (DESIGN.md).
-        public const float AnalyticReflectionFactor = 0.5f;
+        // The reflections' share of the size they are seen at: both the analytic reflection and the background plane
+        // (in the planar one) show the image through the Fresnel weight and the ripples, so half the copy's size
+        // changes under 1 % of a phone-size frame by more than 2/255 and no pixel by more than 16/255 (DESIGN.md).
+        public const float ReflectedImageFactor = 0.5f;
 
-        // The largest size a reader needs: refraction the configured scale, the analytic reflection half of it, the
-        // background plane no more than the reflection texture it is seen through; nobody yet, the configured scale.
+        // The largest size a reader needs: refraction the configured scale; the analytic reflection half of it; the
+        // background plane half the reflection texture it is seen through, at most half the configured scale (an
+        // unknown reflection scale: the configured one); nobody yet, the configured scale.
         public static float Scale(float configuredScale, CameraFeedReaders readers, float reflectionScale)
         {
             if (readers == CameraFeedReaders.None) return configuredScale;
             float need = 0f;
             if ((readers & CameraFeedReaders.Refraction) != 0) need = configuredScale;
-            if ((readers & CameraFeedReaders.AnalyticReflection) != 0) need = Math.Max(need, configuredScale * AnalyticReflectionFactor);
+            if ((readers & CameraFeedReaders.AnalyticReflection) != 0) need = Math.Max(need, configuredScale * ReflectedImageFactor);
             if ((readers & CameraFeedReaders.BackgroundPlane) != 0)
-                need = Math.Max(need, reflectionScale > 0f ? Math.Min(configuredScale, reflectionScale) : configuredScale);
+                need = Math.Max(need, reflectionScale > 0f ? Math.Min(configuredScale, reflectionScale) * ReflectedImageFactor : configuredScale);
             return need;
         }
     }

@@ -38,15 +38,17 @@ namespace SailingPlus.ARWater.Tests
         [Test]
         public void EachReaderGetsTheSizeItNeedsAndTheLargestWins()
         {
-            Assert.That(CameraFeedDemand.Scale(0.5f, CameraFeedReaders.BackgroundPlane, 0.25f), Is.EqualTo(0.25f));
-            // Never larger than configured.
-            Assert.That(CameraFeedDemand.Scale(0.5f, CameraFeedReaders.BackgroundPlane, 1f), Is.EqualTo(0.5f));
+            // The background plane: half the reflection texture it is seen through, never more than half the configured.
+            Assert.That(CameraFeedDemand.Scale(0.5f, CameraFeedReaders.BackgroundPlane, 0.25f), Is.EqualTo(0.125f));
+            Assert.That(CameraFeedDemand.Scale(0.5f, CameraFeedReaders.BackgroundPlane, 0.5f), Is.EqualTo(0.25f));
+            Assert.That(CameraFeedDemand.Scale(0.5f, CameraFeedReaders.BackgroundPlane, 1f), Is.EqualTo(0.25f));
             // The water samples the feed across its own pixels: the configured size.
             Assert.That(CameraFeedDemand.Scale(0.5f, CameraFeedReaders.BackgroundPlane | CameraFeedReaders.Refraction, 0.25f), Is.EqualTo(0.5f));
             // The analytic reflection alone: half the configured size; with the background plane, the larger need.
             Assert.That(CameraFeedDemand.Scale(0.5f, CameraFeedReaders.AnalyticReflection, 0.25f), Is.EqualTo(0.25f));
             Assert.That(CameraFeedDemand.Scale(0.5f, CameraFeedReaders.AnalyticReflection, 0f), Is.EqualTo(0.25f));
-            Assert.That(CameraFeedDemand.Scale(0.5f, CameraFeedReaders.AnalyticReflection | CameraFeedReaders.BackgroundPlane, 0.4f), Is.EqualTo(0.4f));
+            Assert.That(CameraFeedDemand.Scale(0.5f, CameraFeedReaders.AnalyticReflection | CameraFeedReaders.BackgroundPlane, 0.4f), Is.EqualTo(0.25f));
+            Assert.That(CameraFeedDemand.Scale(1f, CameraFeedReaders.AnalyticReflection | CameraFeedReaders.BackgroundPlane, 0.25f), Is.EqualTo(0.5f));
             Assert.That(CameraFeedDemand.Scale(0.5f, CameraFeedReaders.AnalyticReflection | CameraFeedReaders.BackgroundPlane, 0.1f), Is.EqualTo(0.25f));
             Assert.That(CameraFeedDemand.Scale(0.5f, CameraFeedReaders.AnalyticReflection | CameraFeedReaders.Refraction, 0f), Is.EqualTo(0.5f));
             // Nobody said (just enabled) or a bad scale: the configured size.
