@@ -53,6 +53,9 @@ struct Varyings
     half3 tangentWS : TEXCOORD3;
     half3 bitangentWS : TEXCOORD4;
     float4 screenPos : TEXCOORD5;
+    // The analytic tier's background lookup, homogeneous (ARWaterBackgroundUVVertex); written in every variant (the
+    // vertex stage has no reflection keyword), read only by _REFLECTION_ANALYTIC.
+    float4 backgroundUV : TEXCOORD6;
 };
 
 Varyings WaterPassVertex(Attributes input)
@@ -68,6 +71,7 @@ Varyings WaterPassVertex(Attributes input)
     output.tangentWS = frame.tangentWS;
     output.bitangentWS = frame.bitangentWS;
     output.screenPos = ARWaterScreenPosition(position.positionCS, _ProjectionParams.x);
+    output.backgroundUV = ARWaterBackgroundUVVertex(position.positionWS, _WorldSpaceCameraPos, frame.normalWS, _BackgroundPlane, _BackgroundU, _BackgroundV);
     return output;
 }
 
@@ -187,12 +191,12 @@ half4 WaterPassFragment(Varyings input) : SV_Target
     half3 reflection = reflected.rgb;
     k = ARWaterReflectionCover(k, reflected.a);
   #else
-    float4 hit = ARWaterAnalyticBackgroundHit(input.positionWS, -viewDirWS, normalWS, _BackgroundPlane);
-    float3 image = ARWaterBackgroundUV(hit.xyz, _BackgroundU, _BackgroundV, _BackgroundFade);
+    // The flat water's exact lookup, moved by the ripples as the planar tier's is.
+    float3 image = ARWaterBackgroundUVFragment(input.backgroundUV, float2(normalWS.xz) * _ReflectionDistortion, _BackgroundFade);
     half3 reflection = SAMPLE_TEXTURE2D(_ARWaterCameraFeedTex, sampler_ARWaterCameraFeedTex, image.xy).rgb;
     // Where the reflected ray misses the background or meets it off the quad there is nothing to reflect:
     // the water shows what is behind it instead of the paper's black.
-    k *= half(hit.w * image.z);
+    k *= half(image.z);
   #endif
 #else
     half k = 0.0;

@@ -148,9 +148,12 @@ namespace SailingPlus.ARWater.Tools.Tests.Parity
              select R(cos, f0)).ToList(),
             r => Expected.Of(ShaderReference.FresnelSchlick(r[0], r[1])));
 
-        // Cameras above the water, water points around it, normals up to grazing; background planes in front
-        // (vertical and tilted), behind the water point, and parallel to the reflected rays.
-        public static ParityCase AnalyticBackgroundHit()
+        // Cameras above the water, water points around it, water planes (their normals) up to grazing; background planes
+        // in front (vertical and tilted), behind the water point, and parallel to the mirrored rays; two quad layouts.
+        // Record: (p, camera, water normal, plane, u, v). Reference: the camera ray reflected at p meets the plane
+        // (ShaderReference.AnalyticBackgroundHit), the quad UV there times w = dot(n, p - C'), C' the camera mirrored in
+        // the water plane; w itself; and the water point's side of the plane.
+        public static ParityCase BackgroundUVVertex()
         {
             var planes = new[]
             {
@@ -159,24 +162,31 @@ namespace SailingPlus.ARWater.Tools.Tests.Parity
                 R(0, 0, -1, -0.5f),                             // at z = -0.5: some water points lie behind it
                 R(-1, 0, 0, 5),                                 // facing -x: parallel to rays reflected in the yz plane
             };
-            return new ParityCase("ARWaterAnalyticBackgroundHit", ShaderFunction.AnalyticBackgroundHit, Tolerance.Half,
+            var layouts = new[] { BackgroundQuadCase.Of(new D3(0, 0.5, 10), 0, 4, 3), BackgroundQuadCase.Of(new D3(1.2, 0.8, -3), 215, 12.5, 7.25) };
+            return new ParityCase("ARWaterBackgroundUVVertex", ShaderFunction.BackgroundUVVertex, Tolerance.Float,
                 (from camera in Each(R(0, 1.5f, -2), R(0.3f, 0.2f, -1), R(0, 8, -0.5f))
                  from x in Each(-2f, 0f, 1.5f)
                  from z in Each(-1f, 0f, 3f)
                  from n in WorldNormals
                  from plane in planes
-                 select R(x, 0, z, 0, camera[0], camera[1], camera[2], 0, n[0], n[1], n[2], 0, plane[0], plane[1], plane[2], plane[3])).ToList(),
-                r =>
-                {
-                    var (hit, isHit, distance, along) = ShaderReference.AnalyticBackgroundHit(D3.Of(r, 0), D3.Of(r, 4), D3.Of(r, 8), D3.Of(r, 12), r[15]);
-                    // Rays within 1e-4 of parallel (hits beyond ~1e4 units) are the shader's epsilon to decide,
-                    // which DESIGN leaves open; exactly parallel rays (along = 0) are compared: a miss.
-                    if (along < 0 && along > -1e-4) return new Expected(new double?[] { null, null, null, null });
-                    // A half normal tilts the reflected ray by ~2x its error; the hit moves with the distance travelled.
-                    return isHit
-                        ? new Expected(new double?[] { hit.X, hit.Y, hit.Z, 1 }, 1 + 4 * distance, ExactMask: 0b1000)
-                        : new Expected(new double?[] { null, null, null, 0 }, ExactMask: 0b1000);
-                });
+                 from layout in layouts
+                 select R(x, 0, z, 0, camera[0], camera[1], camera[2], 0, n[0], n[1], n[2], 0, plane[0], plane[1], plane[2], plane[3])
+                     .Concat(layout.U).Concat(layout.V).ToArray()).ToList(),
+                BackgroundUVVertexReference);
+        }
+
+        public static Expected BackgroundUVVertexReference(float[] r)
+        {
+            D3 p = D3.Of(r, 0), camera = D3.Of(r, 4), normal = D3.Of(r, 8), n = D3.Of(r, 12);
+            var (hit, isHit, distance, along) = ShaderReference.AnalyticBackgroundHit(p, camera, normal, n, r[15]);
+            D3 mirrored = camera - normal * (2 * D3.Dot(camera - p, normal));
+            double w = D3.Dot(n, p - mirrored), side = D3.Dot(n, p) + r[15];
+            double scale = 1 + D3.Dot(p - mirrored, p - mirrored) + D3.Dot(mirrored, mirrored);
+            // Rays within 1e-4 of parallel are the shader's epsilon to decide; a miss has no hit to compare u and v at.
+            if (!isHit || along > -1e-4) return new Expected(new double?[] { null, null, w, side }, scale);
+            double u = D3.Dot(hit, D3.Of(r, 16)) + r[19], v = D3.Dot(hit, D3.Of(r, 20)) + r[23];
+            // The products carry the float rounding of hits `distance` away and of the quad's covectors.
+            return new Expected(new double?[] { u * w, v * w, w, side }, scale * (1 + distance) * (1 + Math.Abs(u) + Math.Abs(v)));
         }
 
         // A background quad: its centre, axes and size, and the covectors of DESIGN's mapping, u = (right / width,
@@ -200,22 +210,30 @@ namespace SailingPlus.ARWater.Tools.Tests.Parity
             public D3 At(double lu, double lv, double offset) => Centre + Right * ((lu - 0.5) * Width) + Up * ((lv - 0.5) * Height) + Normal * offset;
         }
 
-        // The reference of a BackgroundUV record (hit, u, v, edgeFade).
-        public static Expected BackgroundUVReference(float[] r)
+        // The reference of a BackgroundUVFragment record: (u w, v w, w, side), (offset, fade), then for the reference
+        // the hit point on the plane, u and v (ShaderReference.BackgroundUV of the hit, moved by the offset).
+        public static Expected BackgroundUVFragmentReference(float[] r)
         {
             static double[] Of(float[] r, int at) => new double[] { r[at], r[at + 1], r[at + 2], r[at + 3] };
-            var (u, v, visibility, edge, terms) = ShaderReference.BackgroundUV(D3.Of(r, 0), Of(r, 4), Of(r, 8), r[12]);
-            double fade = r[12];
-            // uv carries the float rounding of each term: the tolerance grows with their size, and with 1 / fade for
-            // the visibility (edge distance / fade). A hard edge (fade 0) is compared away from the edge itself.
-            if (fade > 0) return new Expected(new double?[] { u, v, visibility }, (1 + terms) / fade);
-            bool atEdge = Math.Abs(edge) < 1e-3 * (1 + terms);
-            return new Expected(new double?[] { u, v, atEdge ? null : visibility }, 1 + terms);
+            double fade = r[6];
+            if (!(r[2] < 0 && r[3] >= 0)) return new Expected(new double?[] { null, null, 0 }, ExactMask: 0b100);
+            var (u0, v0, _, _, terms) = ShaderReference.BackgroundUV(D3.Of(r, 8), Of(r, 12), Of(r, 16), fade);
+            double rawU = D3.Dot(D3.Of(r, 8), D3.Of(r, 12)) + r[15] + r[4], rawV = D3.Dot(D3.Of(r, 8), D3.Of(r, 16)) + r[19] + r[5];
+            double edge = Math.Min(Math.Min(rawU, 1 - rawU), Math.Min(rawV, 1 - rawV));
+            double visibility = ShaderReference.Saturate(edge / Math.Max(fade, 1e-4));
+            // uv carries the float rounding of each term and of the division by w: the tolerance grows with their size,
+            // and with 1 / fade for the visibility. A hard edge (fade 0) is compared away from the edge itself.
+            double scale = 1 + terms;
+            if (fade > 0) return new Expected(new double?[] { ShaderReference.Saturate(rawU), ShaderReference.Saturate(rawV), visibility }, scale / fade);
+            bool atEdge = Math.Abs(edge) < 1e-3 * scale;
+            return new Expected(new double?[] { ShaderReference.Saturate(rawU), ShaderReference.Saturate(rawV), atEdge ? null : visibility }, scale);
         }
 
         // Quads ahead of the water (one mirrored: a negative width), points at the corners, on the edges, in the
-        // fade band, inside and outside, on the plane and off it along its normal; a hard edge (0) and three fades.
-        public static ParityCase BackgroundUV()
+        // fade band, inside and outside, on the plane and off it along its normal; a hard edge (0) and three fades;
+        // denominators w of several sizes (the division must undo them), no offset and an offset (the ripples);
+        // mirrored rays that leave the plane (w >= 0) or water points behind it (side < 0): no reflection.
+        public static ParityCase BackgroundUVFragment()
         {
             var quads = new[]
             {
@@ -225,15 +243,20 @@ namespace SailingPlus.ARWater.Tools.Tests.Parity
                 BackgroundQuadCase.Of(new D3(-0.4, 0.3, 1.6), 35, -2.5, 1.5),
             };
             var at = new[] { -0.4, 0, 0.03, 0.06, 0.25, 0.5, 0.9, 0.97, 1, 1.02, 1.5 };
-            return new ParityCase("ARWaterBackgroundUV", ShaderFunction.BackgroundUV, Tolerance.Float,
+            return new ParityCase("ARWaterBackgroundUVFragment", ShaderFunction.BackgroundUVFragment, Tolerance.Float,
                 (from q in quads
                  from lu in at
                  from lv in at
                  from offset in Each(0.0, 0.3)
                  from fade in Each(0f, 0.0625f, 0.125f, 0.5f)
+                 from ws in Each((-0.37, 1.0), (-6.5, 0.2), (-0.002, 3.0), (0.8, 1.0), (-1.0, -0.1))
+                 from shift in Each((0f, 0f), (0.021f, -0.013f))
                  let p = q.At(lu, lv, offset)
-                 select R((float)p.X, (float)p.Y, (float)p.Z, 0).Concat(q.U).Concat(q.V).Append(fade).ToArray()).ToList(),
-                BackgroundUVReference);
+                 let uu = D3.Dot(p, D3.Of(q.U, 0)) + q.U[3]
+                 let vv = D3.Dot(p, D3.Of(q.V, 0)) + q.V[3]
+                 select R((float)(uu * ws.Item1), (float)(vv * ws.Item1), (float)ws.Item1, (float)ws.Item2, shift.Item1, shift.Item2, fade, 0,
+                          (float)p.X, (float)p.Y, (float)p.Z, 0).Concat(q.U).Concat(q.V).Concat(R(0, 0, 0, 0)).ToArray()).ToList(),
+                BackgroundUVFragmentReference);
         }
 
         // Straight-up, tilted and grazing water normals; no refraction (eta 1), water, glass.
@@ -479,7 +502,7 @@ namespace SailingPlus.ARWater.Tools.Tests.Parity
         public static IEnumerable<ParityCase> All() => new[]
         {
             DecodeFlow(), FlowUVW(), BlendFlowNormals(), NormalTangentToWorld(), ScreenPosition(), ScreenUV(),
-            RefractionUV(), ReflectionUV(), FresnelSchlick(), AnalyticBackgroundHit(), BackgroundUV(),
+            RefractionUV(), ReflectionUV(), FresnelSchlick(), BackgroundUVVertex(), BackgroundUVFragment(),
             CausticsRay(), SunMapUV(), CausticsLit(), Specular(),
             DepthTestPosition(), Thickness(), DepthEdge(), DepthRefraction(), AbsorbedCover(), DepthKnown(),
             UnleakedUV(), OutlineFade(), ReflectionCover(), EnvironmentDepthUV(), VirtualInFront(), ReflectionTextureUV(),

@@ -48,10 +48,12 @@ namespace SailingPlus.ARWater.Tools.Tests.Parity
             var blend = ParityCases.BlendFlowNormals();
             Assert.That(blend.Records.Count(r => r[3] != r[7] && Math.Abs(r[3] + r[7] - 1) < 1e-6 && D3.Dot(D3.Of(r, 0) - D3.Of(r, 4), D3.Of(r, 0) - D3.Of(r, 4)) > 0.01),
                 Is.GreaterThan(100), "normal blend: unequal weights summing to 1 over two different normals");
-            var hit = ParityCases.AnalyticBackgroundHit();
-            Assert.That(Count(hit, 3, w => w == 1), Is.GreaterThan(100), "background hits");
-            Assert.That(Count(hit, 3, w => w == 0), Is.GreaterThan(100), "background misses");
-            var quad = ParityCases.BackgroundUV();
+            var vertex = ParityCases.BackgroundUVVertex();
+            Assert.That(Count(vertex, 0, uw => true), Is.GreaterThan(100), "background hits (u w compared)");
+            Assert.That(vertex.Records.Select(vertex.Reference).Count(e => e.Components[0] == null), Is.GreaterThan(100), "background misses");
+            Assert.That(Count(vertex, 2, w => w > 0), Is.GreaterThan(100), "mirrored rays leaving the plane");
+            Assert.That(Count(vertex, 3, side => side < 0), Is.GreaterThan(100), "water points behind the plane");
+            var quad = ParityCases.BackgroundUVFragment();
             var expected = quad.Records.Select(quad.Reference).ToList();
             foreach (var (u, v) in new[] { (0.0, 0.0), (1.0, 0.0), (0.0, 1.0), (1.0, 1.0) })
                 Assert.That(expected.Count(e => e.Components[0] == u && e.Components[1] == v), Is.GreaterThan(10), $"background quad corner ({u}, {v})");
@@ -154,28 +156,36 @@ namespace SailingPlus.ARWater.Tools.Tests.Parity
             yield return new TestCaseData(fresnel, (Func<float[], Expected>)(r =>
                 Expected.Of(r[1] + (1 - r[1]) * Math.Pow(1 - Saturate(r[0]), 4)))).SetName("Perturbed FresnelSchlick: power 4");
 
-            var quad = ParityCases.BackgroundUV();
+            var quad = ParityCases.BackgroundUVFragment();
             yield return new TestCaseData(quad, (Func<float[], Expected>)(r =>
             {
                 var swapped = (float[])r.Clone();
-                Array.Copy(r, 4, swapped, 8, 4);
-                Array.Copy(r, 8, swapped, 4, 4);
-                return ParityCases.BackgroundUVReference(swapped);
-            })).SetName("Perturbed BackgroundUV: U and V swapped");
+                (swapped[0], swapped[1], swapped[4], swapped[5]) = (r[1], r[0], r[5], r[4]);
+                Array.Copy(r, 12, swapped, 16, 4);
+                Array.Copy(r, 16, swapped, 12, 4);
+                return ParityCases.BackgroundUVFragmentReference(swapped);
+            })).SetName("Perturbed BackgroundUVFragment: U and V swapped");
 
             yield return new TestCaseData(quad, (Func<float[], Expected>)(r =>
             {
-                var right = ParityCases.BackgroundUVReference(r);
-                return right with { Components = new[] { right.Components[0], 1 - right.Components[1], right.Components[2] } };
-            })).SetName("Perturbed BackgroundUV: the camera image upside down (1 - v)");
+                var right = ParityCases.BackgroundUVFragmentReference(r);
+                return right.Components[0] == null ? right : right with { Components = new[] { right.Components[0], 1 - right.Components[1], right.Components[2] } };
+            })).SetName("Perturbed BackgroundUVFragment: the camera image upside down (1 - v)");
 
-            var background = ParityCases.AnalyticBackgroundHit();
+            yield return new TestCaseData(quad, (Func<float[], Expected>)(r =>
+            {
+                var unmoved = (float[])r.Clone();
+                unmoved[4] = unmoved[5] = 0f;
+                return ParityCases.BackgroundUVFragmentReference(unmoved);
+            })).SetName("Perturbed BackgroundUVFragment: the ripples' offset ignored");
+
+            var background = ParityCases.BackgroundUVVertex();
             yield return new TestCaseData(background, (Func<float[], Expected>)(r =>
             {
                 var mirrored = (float[])r.Clone();
                 mirrored[9] = -mirrored[9]; // reflect about a normal with y flipped
                 return background.Reference(mirrored);
-            })).SetName("Perturbed AnalyticBackgroundHit: normal y sign flipped");
+            })).SetName("Perturbed BackgroundUVVertex: normal y sign flipped");
 
             var specular = ParityCases.Specular();
             yield return new TestCaseData(specular, (Func<float[], Expected>)(r =>
@@ -354,38 +364,99 @@ namespace SailingPlus.ARWater.Tools.Tests.Parity
             return (phone.Position, projection * view, PlanarReflectionMath.ReflectedWorldToCamera(view, water), water, plane, size, u, v);
         }
 
-        static float[] UVRecord(Vector3 hit, Vector4 u, Vector4 v, float fade) => new[] { hit.x, hit.y, hit.z, 0f, u.x, u.y, u.z, u.w, v.x, v.y, v.z, v.w, fade };
+        // ARWaterBackgroundUVVertex's record for the flat water y = 0 (normal up).
+        static float[] VertexRecord(Vector3 p, Vector3 camera, Vector4 plane, Vector4 u, Vector4 v) => new[]
+        {
+            p.x, p.y, p.z, 0f, camera.x, camera.y, camera.z, 0f, 0f, 1f, 0f, 0f, plane.x, plane.y, plane.z, plane.w, u.x, u.y, u.z, u.w, v.x, v.y, v.z, v.w,
+        };
 
-        // End to end, C# and HLSL: BackgroundOrbit.PlaneUVMapping's covectors through ARWaterBackgroundUV give the
-        // quad the preview draws (Shapes.VerticalQuad, a Unity Quad, under the pose and size BackgroundPlane
-        // gives it) its own mesh UVs, at the corners and inside.
+        // ARWaterBackgroundUVFragment's record for an interpolated vertex output, no offset.
+        static float[] FragmentRecord(float[] homogeneous, float fade) => new[] { homogeneous[0], homogeneous[1], homogeneous[2], homogeneous[3], 0f, 0f, fade, 0f };
+
+        // Both stages at one water point, as the rasterizer gives a vertex's own value: (u, v, visibility).
+        float[][] AnalyticLookup(IEnumerable<Vector3> waterPoints, Vector3 camera, Vector4 plane, Vector4 u, Vector4 v, float fade)
+        {
+            var vertex = _runner.Run(ShaderFunction.BackgroundUVVertex, waterPoints.Select(p => VertexRecord(p, camera, plane, u, v)).ToList());
+            return _runner.Run(ShaderFunction.BackgroundUVFragment, vertex.Select(h => FragmentRecord(h, fade)).ToList());
+        }
+
+        // End to end, C# and HLSL: BackgroundOrbit.PlaneUVMapping's covectors through the analytic tier's two stages
+        // give the quad the preview draws (Shapes.VerticalQuad, a Unity Quad, under the pose and size BackgroundPlane
+        // gives it) its own mesh UVs, at the corners and inside, where the water mirrors them: each quad point is
+        // looked up from the water point where the camera's mirrored ray towards it crosses the water.
         [TestCaseSource(nameof(Phones))]
         public void PlaneUVMappingAndTheShaderGiveTheQuadItsMeshUVs(CameraPose phone, float radius, float height, float minimumSize)
         {
-            var (_, _, _, _, plane, size, u, v) = Place(phone, radius, height, minimumSize);
+            var (camera, _, _, _, plane, size, u, v) = Place(phone, radius, height, minimumSize);
+            Vector4 analytic = BackgroundOrbit.AnalyticPlane(plane);
             Matrix4x4 quadToWorld = Matrix4x4.TRS(plane.position, plane.rotation, new Vector3(size.x, size.y, 1f));
             MeshData quad = Shapes.VerticalQuad(Vector2.one);
             var points = quad.Positions.Zip(quad.Uvs, (p, uv) => (p, uv)).ToList();
             for (float x = 0.1f; x < 1f; x += 0.2f)
                 for (float y = 0.1f; y < 1f; y += 0.2f)
                     points.Add((new Vector3(x - 0.5f, y - 0.5f, 0f), new Vector2(x, y)));
-            var records = points.Select(p => UVRecord(quadToWorld.MultiplyPoint(p.p), u, v, 0.1f)).ToList();
-            var results = _runner.Run(ShaderFunction.BackgroundUV, records);
-            for (int i = 0; i < points.Count; i++)
+            // The water only mirrors what is above it.
+            var mirror = new Vector3(camera.x, -camera.y, camera.z);
+            var seen = points.Select((p, i) => (p.p, p.uv, i, hit: quadToWorld.MultiplyPoint(p.p))).Where(q => q.hit.y > 1e-3f).ToList();
+            var waterPoints = seen.Select(q => mirror + (q.hit - mirror) * (mirror.y / (mirror.y - q.hit.y))).ToList();
+            var results = AnalyticLookup(waterPoints, camera, analytic, u, v, 0.1f);
+            Assert.That(seen.Count(q => q.i >= quad.VertexCount), Is.AtLeast(10), $"{phone.Name}: inner quad points above the water");
+            Assert.That(seen.Any(q => q.i == quad.VertexCount + 12), $"{phone.Name}: the quad's centre is above the water");
+            for (int k = 0; k < seen.Count; k++)
             {
-                string at = $"{phone.Name}: quad {size}, vertex uv {points[i].uv}";
-                Assert.That(results[i][0], Is.EqualTo(points[i].uv.x).Within(1e-4), "u " + at);
-                Assert.That(results[i][1], Is.EqualTo(points[i].uv.y).Within(1e-4), "v " + at);
-                if (i < quad.VertexCount) Assert.That(results[i][2], Is.EqualTo(0f).Within(1e-3), "a corner is on the edge: " + at);
+                string at = $"{phone.Name}: quad {size}, vertex uv {seen[k].uv}";
+                Assert.That(results[k][0], Is.EqualTo(seen[k].uv.x).Within(1e-4), "u " + at);
+                Assert.That(results[k][1], Is.EqualTo(seen[k].uv.y).Within(1e-4), "v " + at);
+                if (seen[k].i < quad.VertexCount) Assert.That(results[k][2], Is.EqualTo(0f).Within(1e-3), "a corner is on the edge: " + at);
+                if (seen[k].i == quad.VertexCount + 12) Assert.That(results[k][2], Is.EqualTo(1f), $"{phone.Name}: the quad's centre is fully visible");
             }
-            Assert.That(results[quad.VertexCount + 12][2], Is.EqualTo(1f), $"{phone.Name}: the quad's centre is fully visible");
         }
 
-        // End to end, the claim of the analytic tier: for a flat water, the camera ray reflected at a water point
-        // (ARWaterAnalyticBackgroundHit with BackgroundOrbit.AnalyticPlane) meets the camera image on the plane
-        // (ARWaterBackgroundUV) where the planar tier's reflection camera, at the camera's mirror image, sees
-        // BackgroundPlane's quad through that point: both tiers reflect the same picture. Before, the analytic
-        // tier projected the hit into the camera's own view, and most water points found nothing there.
+        // The vertex stage's homogeneous lookup interpolates exactly: at points inside the water quad's two triangles,
+        // the affine blend of its corners' outputs (what the rasterizer's perspective-correct interpolation gives, as it
+        // is affine in the world position) divides to the lookup computed at the point itself. Blending the corners'
+        // divided UVs instead, as a plain per-vertex UV would, misses by far more.
+        [TestCaseSource(nameof(Phones))]
+        public void TheAnalyticLookupInterpolatesExactlyAcrossTheWater(CameraPose phone, float radius, float height, float minimumSize)
+        {
+            var (camera, _, _, _, plane, _, u, v) = Place(phone, radius, height, minimumSize);
+            Vector4 analytic = BackgroundOrbit.AnalyticPlane(plane);
+            var corners = new[] { new Vector3(-0.6f, 0f, -0.6f), new Vector3(-0.6f, 0f, 0.6f), new Vector3(0.6f, 0f, 0.6f), new Vector3(0.6f, 0f, -0.6f) };
+            var cornerOutputs = _runner.Run(ShaderFunction.BackgroundUVVertex, corners.Select(p => VertexRecord(p, camera, analytic, u, v)).ToList());
+            var cornerUVs = _runner.Run(ShaderFunction.BackgroundUVFragment, cornerOutputs.Select(h => FragmentRecord(h, 0.1f)).ToList());
+            var inside = new List<(Vector3 p, float[] blended, double plainU, double plainV)>();
+            foreach (var (a, b, c) in new[] { (0, 1, 2), (0, 2, 3) })
+                for (int i = 1; i < 6; i++)
+                    for (int j = 1; i + j < 6; j++)
+                    {
+                        float wb = i / 6f, wc = j / 6f, wa = 1f - wb - wc;
+                        var p = corners[a] * wa + corners[b] * wb + corners[c] * wc;
+                        var blended = Enumerable.Range(0, 4).Select(k => cornerOutputs[a][k] * wa + cornerOutputs[b][k] * wb + cornerOutputs[c][k] * wc).ToArray();
+                        inside.Add((p, blended, cornerUVs[a][0] * wa + cornerUVs[b][0] * wb + cornerUVs[c][0] * wc, cornerUVs[a][1] * wa + cornerUVs[b][1] * wb + cornerUVs[c][1] * wc));
+                    }
+            var interpolated = _runner.Run(ShaderFunction.BackgroundUVFragment, inside.Select(q => FragmentRecord(q.blended, 0.1f)).ToList());
+            var direct = AnalyticLookup(inside.Select(q => q.p), camera, analytic, u, v, 0.1f);
+            double worstPlain = 0;
+            int compared = 0;
+            for (int k = 0; k < inside.Count; k++)
+            {
+                string at = $"{phone.Name}: water point {inside[k].p}";
+                Assert.That(interpolated[k][2], Is.EqualTo(direct[k][2]).Within(1e-3), "visibility " + at);
+                if (direct[k][2] == 0f) continue;
+                compared++;
+                Assert.That(interpolated[k][0], Is.EqualTo(direct[k][0]).Within(1e-4), "u " + at);
+                Assert.That(interpolated[k][1], Is.EqualTo(direct[k][1]).Within(1e-4), "v " + at);
+                if (cornerUVs.All(c => c[2] > 0f))
+                    worstPlain = Math.Max(worstPlain, Math.Max(Math.Abs(inside[k].plainU - direct[k][0]), Math.Abs(inside[k].plainV - direct[k][1])));
+            }
+            Assert.That(compared, Is.GreaterThan(0), $"{phone.Name}: water points that reflect the camera image");
+            if (cornerUVs.All(c => c[2] > 0f)) Assert.That(worstPlain, Is.GreaterThan(1e-3), $"{phone.Name}: a plain per-vertex UV would be off");
+        }
+
+        // End to end, the claim of the analytic tier: for a flat water, its lookup (ARWaterBackgroundUVVertex with
+        // BackgroundOrbit.AnalyticPlane, then ARWaterBackgroundUVFragment) meets the camera image on the plane where the
+        // planar tier's reflection camera, at the camera's mirror image, sees BackgroundPlane's quad through that
+        // point: both tiers reflect the same picture.
         [TestCaseSource(nameof(Phones))]
         public void TheAnalyticTierSeesTheQuadWhereThePlanarReflectionCameraDoes(CameraPose phone, float radius, float height, float minimumSize)
         {
@@ -395,11 +466,7 @@ namespace SailingPlus.ARWater.Tools.Tests.Parity
             for (int x = 0; x <= 12; x++)
                 for (int z = 0; z <= 12; z++)
                     waterPoints.Add(new Vector3(x * 0.1f - 0.6f, 0f, z * 0.1f - 0.6f));
-            var hits = _runner.Run(ShaderFunction.AnalyticBackgroundHit, waterPoints.Select(p => new[]
-            {
-                p.x, p.y, p.z, 0f, camera.x, camera.y, camera.z, 0f, 0f, 1f, 0f, 0f, analytic.x, analytic.y, analytic.z, analytic.w,
-            }).ToList());
-            var image = _runner.Run(ShaderFunction.BackgroundUV, hits.Select(h => UVRecord(new Vector3(h[0], h[1], h[2]), u, v, 0.1f)).ToList());
+            var image = AnalyticLookup(waterPoints, camera, analytic, u, v, 0.1f);
 
             // The reflection camera's ray through the water point, met with the quad's plane, in the quad's UV.
             Vector3 mirror = PlanarReflectionMath.ReflectPoint(water, camera);
@@ -418,10 +485,9 @@ namespace SailingPlus.ARWater.Tools.Tests.Parity
                 {
                     // The mirrored ray runs away from the plane (a point under or behind the camera): neither tier
                     // has anything to reflect there.
-                    Assert.That(hits[i][3], Is.EqualTo(0f), "the reflected ray runs away from the plane: " + at);
+                    Assert.That(image[i][2], Is.EqualTo(0f), "the reflected ray runs away from the plane: " + at);
                     continue;
                 }
-                Assert.That(hits[i][3], Is.EqualTo(1f), "the reflected ray meets the plane: " + at);
                 D3 hit = from + (through - from) * t, local = hit - centre;
                 // Beyond the far plane the reflection camera draws nothing (and the quad only covers up to it).
                 if (-mirrorView.MultiplyPoint(new Vector3((float)hit.X, (float)hit.Y, (float)hit.Z)).z > phone.Far) continue;

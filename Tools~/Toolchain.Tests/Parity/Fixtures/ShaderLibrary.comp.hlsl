@@ -41,8 +41,8 @@ void main(uint3 id : SV_DispatchThreadID)
         case 6: r.xy = ARWaterRefractionUV(a.xy, b.xyz, a.z); break;
         case 7: r.x = ARWaterFresnelSchlick(a.x, a.y); break;
         case 8: r.xy = ARWaterReflectionUV(a.xy, b.xyz, a.z); break;
-        case 9: r = ARWaterAnalyticBackgroundHit(a.xyz, normalize(a.xyz - b.xyz), c.xyz, d); break;
-        case 10: r.xyz = ARWaterBackgroundUV(a.xyz, b, c, d.x); break;
+        case 9: r = ARWaterBackgroundUVVertex(a.xyz, b.xyz, c.xyz, d, e, f); break;
+        case 10: r.xyz = ARWaterBackgroundUVFragment(a, b.xy, b.z); break;
         case 11: r.xyz = ARWaterCausticsRay(a.xyz, a.w); break;
         case 12: r.xy = ARWaterSunMapUV(a.xyz, b.x, b.y); break;
         case 13: r.xyz = ARWaterCausticsLit(a.xyz, a.w, b.x, c.xyz); break;
