@@ -90,6 +90,7 @@ namespace SailingPlus.ARWater.Editor
                 s.backgroundPlaneManagesMainCameraMask = c.backgroundPlane.manageMainCameraMask && c.backgroundPlane.enabled;
             }
             s.hasDirectionalLight = HasDirectionalLight();
+            ReadNormalMapImport(water, ref s);
             c.lightEstimation = Object.FindAnyObjectByType<ARLightEstimation>();
             s.hasLightEstimation = c.lightEstimation != null && c.lightEstimation.enabled;
             if (c.lightEstimation != null)
@@ -136,6 +137,21 @@ namespace SailingPlus.ARWater.Editor
             }
             d.msaa = pipeline != null && pipeline.msaaSampleCount > 1 && depth.TryGetComponent(out Camera camera) && camera.allowMSAA;
             return WaterDepthRules.OnAPhoneWithDepth(d, renderMode);
+        }
+
+        // The importer of the normal map the water renders with: its material's, else its renderer's (whose runtime
+        // copy holds the same texture).
+        static void ReadNormalMapImport(WaterSurface water, ref SetupInputs s)
+        {
+            Material material = water.material != null ? water.material
+                : water.TryGetComponent(out MeshRenderer renderer) ? renderer.sharedMaterial : null;
+            Texture texture = material != null ? material.GetTexture(ShaderIDs.NormalMap) : null;
+            s.normalMapPath = texture != null ? AssetDatabase.GetAssetPath(texture) : "";
+            var importer = s.normalMapPath.Length > 0 ? AssetImporter.GetAtPath(s.normalMapPath) as TextureImporter : null;
+            s.normalMapImported = importer != null;
+            if (importer == null) return;
+            s.normalMapTextureType = importer.textureType;
+            s.normalMapSrgb = importer.sRGBTexture;
         }
 
         // What URP picks its main light from: RenderSettings.sun, else the brightest enabled directional light.

@@ -1,5 +1,6 @@
 using System.Collections.Generic;
 using SailingPlus.ARWater.AR;
+using UnityEditor;
 using UnityEngine.XR.ARFoundation;
 
 namespace SailingPlus.ARWater.Editor
@@ -48,6 +49,7 @@ namespace SailingPlus.ARWater.Editor
         NoCameraBackground,
         NoCameraFeed,
         NoDirectionalLight,
+        NormalMapImport,
         LightEstimationWithoutCameraManager,
         LightEstimationNotRequested,
         DepthTier,
@@ -111,6 +113,14 @@ namespace SailingPlus.ARWater.Editor
 
         // An enabled directional light (URP's main light: the water's glint, the caustics' tint), or RenderSettings.sun.
         public bool hasDirectionalLight;
+
+        // The water material's _NormalMap (the caustics plane renders with the water's: FlowProperties) as its
+        // TextureImporter sets it up. Not imported: no texture, or none from an image file (made by script, a render
+        // texture), nothing to check.
+        public bool normalMapImported;
+        public string normalMapPath;
+        public TextureImporterType normalMapTextureType;
+        public bool normalMapSrgb;
         // An enabled ARLightEstimation, the ARCameraManager it reads (its own, else the one on its GameObject) and
         // what that manager requests.
         public bool hasLightEstimation;
@@ -190,6 +200,8 @@ namespace SailingPlus.ARWater.Editor
                     "No directional light in the scene: URP has no main light, so the water has no glint and the caustics stay transparent (both are its light). Add one (GameObject > Light > Directional Light).",
                     SetupFix.None));
 
+            if (s.normalMapImported) EvaluateNormalMapImport(s, issues);
+
             if (s.hasLightEstimation) EvaluateLightEstimation(s, issues);
 
             if (s.hasWaterDepth) EvaluateDepthTier(s, issues);
@@ -204,6 +216,19 @@ namespace SailingPlus.ARWater.Editor
                 ? "Depth tier set up: on phones with depth the water's refraction and colour follow the real depth and it fades softly around real objects; phones without depth render it without (one information line in the log)."
                 : "Depth tier: " + WaterDepthRules.Describe(problems).Replace("\n", " ");
             issues.Add(new SetupIssue(SetupCheck.DepthTier, SetupSeverity.Info, message, SetupFix.None));
+        }
+
+        // The shader decodes RG itself and reads B as data (ARWaterUnpackNormalRG): a Normal map import drops B (it
+        // becomes z, a bright wash of caustics) and, where Unity encodes normal maps DXT5nm-style, moves the normal
+        // to AG; an sRGB import decodes the data as colour.
+        static void EvaluateNormalMapImport(SetupInputs s, List<SetupIssue> issues)
+        {
+            string what = s.normalMapTextureType == TextureImporterType.NormalMap ? "is imported as a Normal map"
+                : s.normalMapSrgb ? "is imported with sRGB on, which decodes its data as colour" : null;
+            if (what == null) return;
+            issues.Add(new SetupIssue(SetupCheck.NormalMapImport, SetupSeverity.Warning,
+                "The water's normal map (" + s.normalMapPath + ") " + what + ": the water reads the ripples' slopes from RG and its caustics from B (Textures/WaterWaves.png's layout). Set Texture Type to Default and turn sRGB off, or use the package's Textures/WaterWaves.png.",
+                SetupFix.None));
         }
 
         static void EvaluateLightEstimation(SetupInputs s, List<SetupIssue> issues)

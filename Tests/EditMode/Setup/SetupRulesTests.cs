@@ -9,6 +9,7 @@ namespace SailingPlus.ARWater.Tests
     {
         const int Water = 4;
         const int Background = 9;
+        const string WaterWaves = "Packages/com.sailingplus.arwater/Textures/WaterWaves.png";
 
         // A complete, good AR setup: URP, AR session and background, a lean reflection renderer (index 1),
         // the background plane on its own layer left out by the AR camera, opaque texture on, a directional light
@@ -36,6 +37,10 @@ namespace SailingPlus.ARWater.Tests
             backgroundLayer = Background,
             backgroundPlaneManagesMainCameraMask = true,
             hasDirectionalLight = true,
+            normalMapImported = true,
+            normalMapPath = WaterWaves,
+            normalMapTextureType = UnityEditor.TextureImporterType.Default,
+            normalMapSrgb = false,
             hasLightEstimation = true,
             lightEstimationHasCameraManager = true,
             requestedLightEstimation = UnityEngine.XR.ARFoundation.LightEstimation.MainLightDirection
@@ -255,6 +260,49 @@ namespace SailingPlus.ARWater.Tests
             SetupIssue issue = Single(s, SetupCheck.NoDirectionalLight);
             Assert.That(issue.severity, Is.EqualTo(SetupSeverity.Warning));
             Assert.That(issue.message, Does.Contain("glint").And.Contain("caustics"));
+        }
+
+        // The water reads RG as slopes and B as caustics: a Normal map import (B lost, DXT5nm's AG) or an sRGB one
+        // (data decoded as colour) is a warning that names the texture and says what to set.
+        [Test]
+        public void ANormalMapImportedAsANormalMapIsAWarningThatSaysWhatToSet()
+        {
+            SetupInputs s = Good();
+            Assert.That(Issues(s).Any(i => i.check == SetupCheck.NormalMapImport), Is.False, "Default, linear: the package's own import");
+            s.normalMapPath = "Assets/MyRipples.png";
+            s.normalMapTextureType = UnityEditor.TextureImporterType.NormalMap;
+            SetupIssue issue = Single(s, SetupCheck.NormalMapImport);
+            Assert.That(issue.severity, Is.EqualTo(SetupSeverity.Warning));
+            Assert.That(issue.fix, Is.EqualTo(SetupFix.None));
+            Assert.That(issue.message, Is.EqualTo("The water's normal map (Assets/MyRipples.png) is imported as a Normal map: the water reads the ripples' slopes from RG and its caustics from B (Textures/WaterWaves.png's layout). Set Texture Type to Default and turn sRGB off, or use the package's Textures/WaterWaves.png."));
+            // Whatever its sRGB box says (Unity samples a normal map linear), the type is what is wrong.
+            s.normalMapSrgb = true;
+            Assert.That(Single(s, SetupCheck.NormalMapImport).message, Does.Contain("imported as a Normal map:"));
+        }
+
+        [Test]
+        public void ANormalMapImportedWithSrgbOnIsAWarning()
+        {
+            SetupInputs s = Good();
+            s.normalMapPath = "Assets/MyRipples.png";
+            s.normalMapSrgb = true;
+            SetupIssue issue = Single(s, SetupCheck.NormalMapImport);
+            Assert.That(issue.severity, Is.EqualTo(SetupSeverity.Warning));
+            Assert.That(issue.message, Does.StartWith("The water's normal map (Assets/MyRipples.png) is imported with sRGB on")
+                .And.EndWith("Set Texture Type to Default and turn sRGB off, or use the package's Textures/WaterWaves.png."));
+        }
+
+        // No texture, or one no TextureImporter made (a render texture, a texture built by script): nothing to check,
+        // whatever the other fields hold.
+        [Test]
+        public void ANormalMapNotImportedFromAnImageHasNoImportIssue()
+        {
+            SetupInputs s = Good();
+            s.normalMapImported = false;
+            s.normalMapPath = "";
+            s.normalMapTextureType = UnityEditor.TextureImporterType.NormalMap;
+            s.normalMapSrgb = true;
+            Assert.That(Issues(s).Any(i => i.check == SetupCheck.NormalMapImport), Is.False);
         }
 
         [Test]

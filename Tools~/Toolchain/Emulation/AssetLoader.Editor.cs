@@ -19,6 +19,7 @@ namespace SailingPlus.ARWater.Tools.Emulation
             EditorAssets.identifierOf = TryGetIdentifier;
             EditorAssets.exists = path => InPackage(path) && (File.Exists(FullPath(path)) || Directory.Exists(FullPath(path)));
             EditorAssets.isFolder = path => (InPackage(path) || path == "Packages/" + PackageName) && Directory.Exists(FullPath(path + "/"));
+            EditorAssets.metaOf = path => InPackage(path) && File.Exists(FullPath(path) + ".meta") ? File.ReadAllText(FullPath(path) + ".meta") : null;
         }
 
         public static void UninstallFromEditor()
@@ -29,6 +30,7 @@ namespace SailingPlus.ARWater.Tools.Emulation
             EditorAssets.identifierOf = null;
             EditorAssets.exists = null;
             EditorAssets.isFolder = null;
+            EditorAssets.metaOf = null;
         }
 
         static bool InPackage(string path) => path.StartsWith(PackagePrefix, StringComparison.Ordinal);

@@ -59,6 +59,16 @@ namespace UnityEditor
         static bool Exists(string path)
             => s_Assets.ContainsKey(path) && Table(path).Any() || s_Folders.Contains(path) || InPackages(path) && EditorAssets.exists != null && EditorAssets.exists(path);
 
+        // For AssetImporter.GetAtPath: whether an asset or folder is at the path, and the text of its .meta (the
+        // package's files only: the in-memory table has none).
+        internal static bool HasAssetAt(string path) => Exists(Normalize(path));
+
+        internal static string MetaOf(string path)
+        {
+            path = Normalize(path);
+            return InPackages(path) && EditorAssets.metaOf != null ? EditorAssets.metaOf(path) : null;
+        }
+
         // Unity names the main object after the file. A path under Packages/ is refused (read-only), as is one
         // whose folder does not exist.
         public static void CreateAsset(Object asset, string path)

@@ -22,6 +22,8 @@ namespace UnityEditor
         // Whether a file or folder exists at a path.
         internal static Func<string, bool> exists;
         internal static Func<string, bool> isFolder;
+        // The text of the .meta file beside the file at a path, or null (AssetImporter.GetAtPath reads its settings).
+        internal static Func<string, string> metaOf;
     }
 
     // ProjectSettings/TagManager.asset as SerializedObject sees it: its `layers` are the emulated Tag Manager's
