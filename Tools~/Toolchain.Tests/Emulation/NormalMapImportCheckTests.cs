@@ -5,10 +5,12 @@ using NUnit.Framework;
 using SailingPlus.ARWater.Editor;
 using SailingPlus.ARWater.Tools.Emulation;
 using SailingPlus.ARWater.Tools.Textures;
+using Unity.XR.CoreUtils.Editor;
 using UnityEditor;
 using UnityEngine;
 using UnityEngine.Emulation;
-using Object = UnityEngine.Object;
+using UnityEngine.Rendering;
+using UnityEngine.Rendering.Universal;
 
 namespace SailingPlus.ARWater.Tools.Tests.Emulation
 {
@@ -25,6 +27,7 @@ namespace SailingPlus.ARWater.Tools.Tests.Emulation
         [TearDown]
         public void TearDown()
         {
+            BuildValidator.Reset();
             Engine.Reset();
             AssetLoader.UninstallFromEditor();
             if (_root != null) Directory.Delete(_root, true);
@@ -111,6 +114,29 @@ namespace SailingPlus.ARWater.Tools.Tests.Emulation
             SetupInputs inputs = Gather(WaterWith(texture));
             Assert.That(inputs.normalMapSrgb, Is.True);
             Assert.That(ImportIssues(inputs).Single().message, Does.Contain("is imported with sRGB on"));
+        }
+
+        // In Project Validation it is the sample water's warning, not an error (it does not stop a build), with no fix.
+        [Test]
+        public void ProjectValidationListsItAsTheWatersWarning()
+        {
+            Engine.isPlaying = false;
+            BuildValidator.Reset();
+            AssetLoader package = EmulatedPackage.NewLoader();
+            GraphicsSettings.defaultRenderPipeline = package.LoadAsset<UniversalRenderPipelineAsset>("Samples~/ARWaterDemo/Settings/ARWaterDemo_URP.asset");
+            GameObject water = package.LoadScene("Samples~/ARWaterDemo/Scenes/ARWaterDemo.unity").Find("AR Water");
+            EditorLoad.Run(typeof(ARWaterProjectValidation).Assembly);
+            var material = new Material(package.LoadAsset<Material>("Materials/ARWater_Water.mat"));
+            material.SetTexture("_NormalMap", ImportedCopy(TextureImportSettings.NormalMap()));
+            water.GetComponent<WaterSurface>().material = material;
+
+            var failures = new System.Collections.Generic.HashSet<BuildValidationRule>();
+            BuildValidator.GetCurrentValidationIssues(failures, BuildTargetGroup.Android);
+            BuildValidationRule[] ours = failures.Where(r => r.Category == ARWaterProjectValidation.Category).ToArray();
+            Assert.That(ours, Has.Length.EqualTo(1), string.Join("\n", ours.Select(r => r.Message)));
+            Assert.That(ours[0].Message, Does.StartWith("'AR Water': The water's normal map (").And.Contain("is imported as a Normal map"));
+            Assert.That(ours[0].Error, Is.False);
+            Assert.That(ours[0].FixItAutomatic, Is.False);
         }
 
         // A texture made by script has no importer: nothing to check.

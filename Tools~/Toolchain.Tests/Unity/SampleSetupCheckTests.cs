@@ -1,6 +1,7 @@
 using System.Collections.Generic;
 using System.IO;
 using System.Linq;
+using System.Text.RegularExpressions;
 using NUnit.Framework;
 using SailingPlus.ARWater.Tools.Emulation;
 using SailingPlus.ARWater.Editor;
@@ -105,6 +106,20 @@ namespace SailingPlus.ARWater.Tools.Tests.Unity
             inputs.backgroundLayer = s.IntValue(s.PrefabGameObjectOf(background), "m_Layer");
             inputs.backgroundPlaneManagesMainCameraMask = s.IntValue(background, "_manageMainCameraMask") == 1 && s.IntValue(background, "m_Enabled") == 1;
 
+            // The water material's _NormalMap (the prefab's MeshRenderer; the scene overrides neither) and the settings its
+            // .meta's TextureImporter block holds.
+            var index = new AssetGuidIndex(RepoPaths.Root);
+            UnityYamlObject waterRenderer = s.PrefabObject(o => o.TypeName == "MeshRenderer" && o["m_GameObject"].FileId == waterObject.FileId);
+            UnityYamlFile material = UnityYamlFile.Load(index.PathOf(waterRenderer["m_Materials"].Items.Single().Guid));
+            YamlNode normalMap = material.Objects.Single(o => o.TypeName == "Material")["m_SavedProperties"]["m_TexEnvs"].Items
+                .Select(i => i.Entries.Single()).Single(e => e.Key == "_NormalMap").Value["m_Texture"];
+            string texture = index.PathOf(normalMap.Guid);
+            string importer = File.ReadAllText(texture + ".meta");
+            inputs.normalMapImported = true;
+            inputs.normalMapPath = AssetLoader.PackagePrefix + Path.GetRelativePath(RepoPaths.Root, texture).Replace('\\', '/');
+            inputs.normalMapTextureType = (UnityEditor.TextureImporterType)int.Parse(Regex.Match(importer, @"^  textureType: (\d+)$", RegexOptions.Multiline).Groups[1].Value);
+            inputs.normalMapSrgb = Regex.Match(importer, @"^    sRGBTexture: (\d)$", RegexOptions.Multiline).Groups[1].Value == "1";
+
             // URP's main light: an enabled directional Light on an active GameObject.
             inputs.hasDirectionalLight = s.Scene.OfType("Light").Any(l => l["m_Type"].Int == 1 && l["m_Enabled"].Int == 1
                 && s.Scene[l["m_GameObject"].FileId]["m_IsActive"].Int == 1);
@@ -171,6 +186,8 @@ namespace SailingPlus.ARWater.Tools.Tests.Unity
             Assert.That(inputs.hasARSession && inputs.hasCameraBackground && inputs.hasCameraFeed, Is.True);
             Assert.That(inputs.hasDirectionalLight && inputs.hasLightEstimation && inputs.lightEstimationHasCameraManager, Is.True);
             Assert.That(inputs.requestedLightEstimation, Is.EqualTo(SailingPlus.ARWater.AR.EstimatedLight.EnvironmentalHdr));
+            Assert.That(inputs.normalMapPath, Is.EqualTo(AssetLoader.PackagePrefix + "Textures/WaterWaves.png"));
+            Assert.That(inputs.normalMapTextureType == UnityEditor.TextureImporterType.Default && !inputs.normalMapSrgb, Is.True, "the normal map is imported Default, linear");
         }
 
         [Test]
