@@ -58,15 +58,22 @@ namespace SailingPlus.ARWater.Tools.Tests.Bench
             var caustics = Stats(191, 129, 4, 16);
             var plane = Stats(6, 6, 1, 16);
             // Everything: feed copy, reflection, caustics, depth copy, opaque copy, water.
-            var all = AdrenoEstimate.Of(1080, 2400, 0.5f, true, water, 500_000, caustics, 450_000, plane, 400_000, 540, 1200, true, true);
+            var all = AdrenoEstimate.Of(1080, 2400, 0.5f, true, water, 500_000, caustics, 450_000, plane, 400_000, 540, 1200, true, 2);
             Assert.That(all.Select(p => p.Pass), Is.EqualTo(new[] { "camera feed copy", "planar reflection", "caustics", "depth texture copy", "opaque texture copy", "water" }));
             var feed = all.Single(p => p.Pass == "camera feed copy");
             Assert.That(feed.Bytes, Is.EqualTo(1080 * 2400 * 4 + 540 * 1200 * 4));
             Assert.That(all.Single(p => p.Pass == "water").ShadingMs, Is.EqualTo(500_000 * 180.0 / 83.2e9 * 1000.0).Within(1e-9));
 
             // The base shader: no feed copy (nothing reads it), no reflection, no caustics, no depth.
-            var baseline = AdrenoEstimate.Of(1080, 2400, 0.5f, false, Stats(86, 51, 0, 16), 500_000, null, -1, null, 0, 0, 0, false, true);
+            var baseline = AdrenoEstimate.Of(1080, 2400, 0.5f, false, Stats(86, 51, 0, 16), 500_000, null, -1, null, 0, 0, 0, false, 2);
             Assert.That(baseline.Select(p => p.Pass), Is.EqualTo(new[] { "opaque texture copy", "water" }));
+            // URP's opaque copy: the colour stored, read and reloaded, plus the copy written at 1 / downsampling per axis.
+            double Copy(int downsampling) => AdrenoEstimate.Of(1080, 2400, 0.5f, false, Stats(86, 51, 0, 16), 500_000, null, -1, null, 0, 0, 0, false, downsampling)
+                .Single(p => p.Pass == "opaque texture copy").Bytes;
+            Assert.That(Copy(2), Is.EqualTo(1080 * 2400 * 4 * 3.0 + 540 * 1200 * 4));
+            Assert.That(Copy(1), Is.EqualTo(1080 * 2400 * 4 * 4.0), "None: the copy at the camera's size");
+            Assert.That(AdrenoEstimate.Of(1080, 2400, 0.5f, false, Stats(86, 51, 0, 16), 500_000, null, -1, null, 0, 0, 0, false, 0).Select(p => p.Pass),
+                Is.EqualTo(new[] { "water" }), "no opaque texture, no copy");
             Assert.That(AdrenoEstimate.Total(all), Is.GreaterThan(AdrenoEstimate.Total(baseline)));
         }
 
@@ -83,7 +90,8 @@ namespace SailingPlus.ARWater.Tools.Tests.Bench
             }
             var all = Frame("all");
             Assert.That(all.WaterFragments, Is.GreaterThan(0).And.LessThan(w * h));
-            Assert.That(all.CausticsFragments, Is.GreaterThan(0).And.LessThanOrEqualTo(w * h));
+            Assert.That(all.CausticsFragments, Is.EqualTo(-1), "the water draws the caustics: no plane to count");
+            Assert.That(Frame("caustics").CausticsFragments, Is.GreaterThan(0).And.LessThanOrEqualTo(w * h), "Table 1's caustics row: the plane draws");
             Assert.That(all.FeedReaders, Is.EqualTo(CameraFeedReaders.BackgroundPlane));
             Assert.That(all.Timings.Select(t => t.Pass), Has.Some.StartsWith("camera feed copy"));
 

@@ -120,16 +120,17 @@ namespace SailingPlus.ARWater.Tools.Tests.Bench
 
         // The process plumbing end to end, with a stand-in stats.sh: its line is parsed, its failure reported.
         [Test]
-        public void RunsStatsShWithTheCompilerAndGpuAndReadsItsLine()
+        public void RunsStatsShWithTheCompilerAndGpuAndReadsItsLineAndDisassembly()
         {
             string fake = Path.Combine(_temp, "ir3_compiler");
             File.WriteAllText(fake, "");
             File.WriteAllText(Path.Combine(_temp, "stats.sh"),
                 "#!/usr/bin/env bash\n" +
-                "[ \"$1 $2 $3 $4\" = \"--gpu 619 --bin " + fake + "\" ] || { echo \"bad args: $*\" >&2; exit 2; }\n" +
+                "[ \"$1 $2 $3 $4 $5\" = \"--disasm --gpu 619 --bin " + fake + "\" ] || { echo \"bad args: $*\" >&2; exit 2; }\n" +
                 // The file name, not the path: the random temp folder's hex may contain "bad".
-                "case \"$(basename \"$5\")\" in bad*) echo \"ir3_compiler failed for $5:\" >&2; echo \"error: nope\" >&2; exit 1;; esac\n" +
-                "echo \"file=$(basename \"$5\") gpu=$2 instr=42 non_nops=40 tex_total=3 full_regs=4 max_waves=16\"\n");
+                "case \"$(basename \"$6\")\" in bad*) echo \"ir3_compiler failed for $6:\" >&2; echo \"error: nope\" >&2; exit 1;; esac\n" +
+                "printf 'mul.f hr1.x, hr2.x, hr3.x\\nadd.f r1.x, r1.x, r2.x\\n' >&2\n" +
+                "echo \"file=$(basename \"$6\") gpu=$3 instr=42 non_nops=40 tex_total=3 full_regs=4 max_waves=16\"\n");
             var compiler = AdrenoCompiler.Locate(out string message, Env(("IR3_COMPILER", fake), ("HOME", _temp)), _temp);
             Assert.That(message, Is.Null);
             string good = Path.Combine(_temp, "good.frag"), bad = Path.Combine(_temp, "bad.frag");
@@ -141,6 +142,8 @@ namespace SailingPlus.ARWater.Tools.Tests.Bench
             Assert.That(ok.Stats["instr"], Is.EqualTo(42));
             Assert.That(ok.Stats["tex_total"], Is.EqualTo(3));
             Assert.That(ok.Stats.Gpu, Is.EqualTo("619"));
+            Assert.That(ok.Stats["alu"], Is.EqualTo(2), "the disassembly on stderr");
+            Assert.That(ok.Stats["alu_half"], Is.EqualTo(1));
 
             var failed = compiler.Run(bad, "Water [y]");
             Assert.That(failed.Stats, Is.Null);
@@ -164,6 +167,44 @@ namespace SailingPlus.ARWater.Tools.Tests.Bench
                 Assert.That(s.Adreno.Stats["tex_total"], Is.EqualTo(s.Spirv.TextureSamples), $"{s.Configuration.Id} {s.Role} [{s.VariantLabel}]");
                 Assert.That(s.Adreno.Stats["instr"], Is.GreaterThan(0));
             }
+        }
+
+        // ir3's disassembly as stats.sh --disasm prints it (Mesa 22.3.6), trimmed: a preamble with its own math, then the
+        // main program with flags, half and full destinations, varyings, conversions, a texture sample and SFU ops.
+        const string Disassembly = @"; FRAG: NIR compiler
+Native code for unnamed FRAG shader GLSL0 with sha1 275203a7:
+shps #l43
+getone #l43
+max.f r2.x, c10.w, (1.0)
+max.f hr4.z, hc25.x, h(0.0)
+(sy)(ss)shpe
+(jp)bary.f r5.w, 16, r0.x
+bary.f hr3.z, 0, r0.x
+mad.f32 r5.y, c1.x, r4.y, r4.z
+(ss)add.f r2.x, r2.x, c31.x
+(rpt2)mul.f hr1.x, (r)hr2.x, hc3.y
+mad.f16 hr0.y, hr1.y, hr2.y, hr3.y
+cov.f32f16 hr5.x, r1.x
+(sy)rsq hr6.x, hr6.x
+rcp r1.z, r1.z
+sam.v.base0 (f16)(xyzw)hr8.x, hr1.y, s#0, t#0
+(nop3) max.f (ul)hr9.z, hc25.y, h(0.0)
+end
+";
+
+        [Test]
+        public void TheHalfShareCountsTheMainProgramsAluInstructionsWritingHalfRegisters()
+        {
+            var (alu, half) = Ir3Disassembly.CountAlu(Disassembly);
+            // mad, add, mul, mad.f16, rsq, rcp, max: not the preamble's two max, the varyings, the cov or the sample.
+            Assert.That(alu, Is.EqualTo(7));
+            Assert.That(half, Is.EqualTo(4), "mul hr1, mad.f16 hr0, rsq hr6, max (ul)hr9");
+            var stats = AdrenoStats.Parse("file=a.frag gpu=619 instr=20 non_nops=18", Disassembly);
+            Assert.That(stats["alu"], Is.EqualTo(7));
+            Assert.That(stats["alu_half"], Is.EqualTo(4));
+            Assert.That(PerformanceMarkdown.HalfShare(stats), Is.EqualTo("57 % of 7"));
+            Assert.That(PerformanceMarkdown.HalfShare(AdrenoStats.Parse("file=a.frag gpu=619 instr=20")), Is.EqualTo("–"), "no disassembly");
+            Assert.That(Ir3Disassembly.CountAlu(null), Is.EqualTo((0, 0)));
         }
 
         static Func<string, string> Env(params (string key, string value)[] vars)

@@ -23,6 +23,8 @@ namespace SailingPlus.ARWater.Tools.Tests.Bench
             ["refr-refl-dist"] = (new[] { "_DISTORTION", "_REFRACTION", "_REFLECTION_PLANAR", "_REFRACTION_DEPTH" }, null, true),
             ["depth"] = (new[] { "_DISTORTION", "_REFRACTION", "_REFLECTION_PLANAR", "_CAUSTICS", "_REFRACTION_DEPTH", "_DEPTH" }, null, true),
             ["ripples"] = (new[] { "_DISTORTION", "_REFRACTION", "_REFLECTION_PLANAR", "_CAUSTICS", "_REFRACTION_DEPTH", "_RIPPLES" }, null, true),
+            // The full stack with URP's opaque texture at the camera's size: the same shaders.
+            ["all-opaque-full"] = (new[] { "_DISTORTION", "_REFRACTION", "_REFLECTION_PLANAR", "_CAUSTICS", "_REFRACTION_DEPTH" }, null, true),
         };
 
         [Test]

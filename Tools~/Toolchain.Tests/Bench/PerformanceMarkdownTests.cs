@@ -249,5 +249,47 @@ namespace SailingPlus.ARWater.Tools.Tests.Bench
             var configurationTable = PerformanceMarkdown.ConfigurationTable(new BenchResult());
             Assert.That(doc, Does.Contain(configurationTable), "configuration keywords changed: regenerate with Tools~/bench");
         }
+
+        // The downsampling section: both rows from the run, the look, the verdict from the numbers, the sample's setting.
+        [Test]
+        public void TheOpaqueDownsamplingSectionComparesBothCopiesAndSaysWhichTradeWins()
+        {
+            FrameTiming Timing(string id, double frame, double copy) => new FrameTiming
+            {
+                Configuration = BenchConfiguration.Find(id),
+                Frame = FrameStatistics.Of(new[] { frame, frame, frame }),
+                Passes = new[] { ("opaque texture copy", copy), ("water", 50.0) },
+            };
+            var r = new BenchResult { Timings = new[] { Timing("all", 140, 10), Timing(BenchConfiguration.OpaqueFullId, 170, 30) } };
+            r.OpaqueFullAgainstDownsampled = new FrameDifference { Mean = 0.2, ShareOverTwo = 0.005, OverSixteen = 600 };
+            string section = PerformanceMarkdown.OpaqueDownsamplingSection(r);
+            StringAssert.Contains("| 2x Bilinear    | `all`", section);
+            StringAssert.Contains("| None           | `all-opaque-full` | 170.0", section);
+            StringAssert.Contains("a mean of 0.20/255, 0.50 % of its pixels by more than 2/255 and 600 pixels", section);
+            StringAssert.Contains("2x Bilinear is the better trade", section);
+            StringAssert.Contains("uses 2x Bilinear.", section, "the sample's URP asset: m_OpaqueDownsampling 1");
+            // A full-size copy that costs nothing more leaves the trade open; without `all-opaque-full` there is no section.
+            r.Timings = new[] { Timing("all", 140, 10), Timing(BenchConfiguration.OpaqueFullId, 139, 10) };
+            StringAssert.Contains("the trade is open", PerformanceMarkdown.OpaqueDownsamplingSection(r));
+            r.OpaqueFullAgainstDownsampled = new FrameDifference { Mean = 3.0 };
+            r.Timings = new[] { Timing("all", 140, 10), Timing(BenchConfiguration.OpaqueFullId, 170, 30) };
+            StringAssert.Contains("the trade is open", PerformanceMarkdown.OpaqueDownsamplingSection(r), "a look change over a byte");
+            r.Timings = new[] { Timing("all", 140, 10) };
+            Assert.That(PerformanceMarkdown.OpaqueDownsamplingSection(r), Is.Null);
+        }
+
+        [Test]
+        public void AFrameDifferenceIsEachPixelsLargestChannelDifference()
+        {
+            var a = new SailingPlus.ARWater.Tools.Images.Image(2, 2);
+            var b = new SailingPlus.ARWater.Tools.Images.Image(2, 2);
+            b.SetPixel(0, 0, 20f / 255f, 0f, 0f, 1f);   // 20/255 in red
+            b.SetPixel(1, 0, 0f, 3f / 255f, 1f / 255f, 1f); // 3/255 in green
+            var d = FrameDifference.Of(a, b);
+            Assert.That(d.Mean, Is.EqualTo((20.0 + 3.0) / 4).Within(1e-4));
+            Assert.That(d.ShareOverTwo, Is.EqualTo(0.5));
+            Assert.That(d.OverSixteen, Is.EqualTo(1));
+            Assert.Throws<ArgumentException>(() => FrameDifference.Of(a, new SailingPlus.ARWater.Tools.Images.Image(2, 3)));
+        }
     }
 }

@@ -72,7 +72,7 @@ namespace SailingPlus.ARWater.Tools.Bench
         public static List<PassEstimate> Of(int width, int height, float feedScale, bool feedCopied,
             AdrenoStats water, long waterFragments, AdrenoStats caustics, long causticsFragments,
             AdrenoStats backgroundPlane, long reflectionPixels, int reflectionWidth, int reflectionHeight,
-            bool depthCopy, bool opaqueCopy)
+            bool depthCopy, int opaqueDownsampling)
         {
             var passes = new List<PassEstimate>();
             long screen = (long)width * height;
@@ -95,9 +95,14 @@ namespace SailingPlus.ARWater.Tools.Bench
             if (depthCopy)
                 // The depth attachment stored, read and written as URP's depth texture.
                 passes.Add(new PassEstimate { Pass = "depth texture copy", Bytes = 3.0 * screen * DepthBytes });
-            if (opaqueCopy)
-                // The colour stored, read, written at half size (URP's 2x downsampling) and loaded again for the water.
-                passes.Add(new PassEstimate { Pass = "opaque texture copy", Bytes = screen * ColorBytes * 3.0 + screen / 4.0 * ColorBytes });
+            if (opaqueDownsampling > 0)
+                // The colour stored, read, written at 1 / downsampling of each axis (URP's Opaque Downsampling) and loaded
+                // again for the water; 0: no copy.
+                passes.Add(new PassEstimate
+                {
+                    Pass = "opaque texture copy",
+                    Bytes = screen * ColorBytes * 3.0 + screen / (double)(opaqueDownsampling * opaqueDownsampling) * ColorBytes,
+                });
             if (waterFragments > 0)
                 passes.Add(new PassEstimate { Pass = "water", Fragments = waterFragments, CyclesPerFragment = Cycles(water) });
             return passes;

@@ -27,9 +27,10 @@ namespace SailingPlus.ARWater.Tools.Bench
 
         public int? this[string key] => Values.TryGetValue(key, out int v) ? v : (int?)null;
 
-        // Parses one stats.sh line ("file=x.frag gpu=619 instr=192 nops=41 ... preamble_instr=11").
+        // Parses one stats.sh line ("file=x.frag gpu=619 instr=192 nops=41 ... preamble_instr=11"), and from the
+        // disassembly --disasm prints, where given, `alu` and `alu_half` (Ir3Disassembly.CountAlu).
         // Throws FormatException for anything else, naming what is wrong.
-        public static AdrenoStats Parse(string line)
+        public static AdrenoStats Parse(string line, string disassembly = null)
         {
             if (string.IsNullOrWhiteSpace(line)) throw new FormatException("empty Adreno statistics line");
             string gpu = null;
@@ -48,6 +49,15 @@ namespace SailingPlus.ARWater.Tools.Bench
             }
             if (gpu == null) throw new FormatException("no gpu= in the Adreno statistics line: " + line);
             if (!values.ContainsKey("instr")) throw new FormatException("no instr= in the Adreno statistics line: " + line);
+            if (!string.IsNullOrEmpty(disassembly))
+            {
+                var (alu, half) = Ir3Disassembly.CountAlu(disassembly);
+                if (alu > 0)
+                {
+                    values["alu"] = alu;
+                    values["alu_half"] = half;
+                }
+            }
             return new AdrenoStats(gpu, values);
         }
     }
@@ -79,7 +89,7 @@ namespace SailingPlus.ARWater.Tools.Bench
             }
             try
             {
-                return new AdrenoResult(AdrenoStats.Parse(line), null);
+                return new AdrenoResult(AdrenoStats.Parse(line, stderr), null);
             }
             catch (FormatException e)
             {
@@ -163,7 +173,7 @@ namespace SailingPlus.ARWater.Tools.Bench
         {
             label ??= glesFragmentPath;
             if (!File.Exists(glesFragmentPath)) return AdrenoResult.Failed("no such GLES file: " + glesFragmentPath);
-            var (code, stdout, stderr) = Execute("bash", new[] { StatsScript, "--gpu", Gpu, "--bin", CompilerPath, glesFragmentPath }, redirect: true);
+            var (code, stdout, stderr) = Execute("bash", new[] { StatsScript, "--disasm", "--gpu", Gpu, "--bin", CompilerPath, glesFragmentPath }, redirect: true);
             return AdrenoResult.FromToolOutput(label, code, stdout, stderr);
         }
 

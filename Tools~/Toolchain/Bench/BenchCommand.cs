@@ -200,6 +200,8 @@ namespace SailingPlus.ARWater.Tools.Bench
             sb.Append(PerformanceMarkdown.DistortionSection(r)).Append('\n');
             sb.Append("Reflection only where the water is:\n");
             sb.Append(PerformanceMarkdown.ReflectionBoundsSection(r));
+            string opaque = PerformanceMarkdown.OpaqueDownsamplingSection(r);
+            if (opaque != null) sb.Append("\nRefraction and URP's opaque-texture downsampling:\n").Append(opaque);
             return sb.ToString();
         }
 

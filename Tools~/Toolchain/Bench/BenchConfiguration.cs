@@ -30,10 +30,15 @@ namespace SailingPlus.ARWater.Tools.Bench
         public bool Depth { get; }
         // A WaterRipples on the water (not in the paper): its simulation passes each frame and the water's _RIPPLES sample.
         public bool Ripples { get; }
+        // URP asset's Opaque Downsampling, in the preview's terms (FrameSettings.OpaqueDownsampling): 2 = 2x Bilinear, the
+        // sample's and URP's default; 1 = None.
+        public int OpaqueDownsampling { get; }
 
         public BenchConfiguration(string id, string label, string paperRow, bool supplementary,
-            bool distortion, bool refraction, ReflectionMode reflection, bool caustics, bool depth = false, bool ripples = false)
+            bool distortion, bool refraction, ReflectionMode reflection, bool caustics, bool depth = false, bool ripples = false,
+            int opaqueDownsampling = 2)
         {
+            OpaqueDownsampling = opaqueDownsampling;
             Ripples = ripples;
             Id = id;
             Label = label;
@@ -127,7 +132,11 @@ namespace SailingPlus.ARWater.Tools.Bench
             // All effects on a phone with depth: what the depth tier adds (its depth texture and depth image samples and math, URP's depth copy).
             new BenchConfiguration("depth", "All effects with the depth tier (the phone's depth in URP's depth texture)", null, false, true, true, ReflectionMode.Planar, true, depth: true),
             new BenchConfiguration("ripples", "All effects with ripples (WaterRipples: a boat's wake and a tap's ring)", null, false, true, true, ReflectionMode.Planar, true, ripples: true),
+            // All effects with URP's opaque texture at the camera's size: what 2x Bilinear downsampling saves refraction.
+            new BenchConfiguration(OpaqueFullId, "All effects, URP's opaque texture not downsampled (Opaque Downsampling None)", null, true, true, true, ReflectionMode.Planar, true, opaqueDownsampling: 1),
         };
+
+        public const string OpaqueFullId = "all-opaque-full";
 
         public static BenchConfiguration Base => Find(BaseId);
 

@@ -66,6 +66,32 @@ namespace SailingPlus.ARWater.Tools.Bench
     }
 
     // Everything one bench run measured; the console table and Documentation~/performance.md are written from it.
+    // How two frames differ: the mean of each pixel's largest channel difference (in 1/255), the share of pixels
+    // differing by more than 2/255 and the number by more than 16/255.
+    public sealed class FrameDifference
+    {
+        public double Mean;
+        public double ShareOverTwo;
+        public long OverSixteen;
+
+        public static FrameDifference Of(Images.Image a, Images.Image b)
+        {
+            if (a.Width != b.Width || a.Height != b.Height) throw new ArgumentException("frames of different sizes");
+            double sum = 0;
+            long overTwo = 0, overSixteen = 0, n = (long)a.Width * a.Height;
+            for (int y = 0; y < a.Height; y++)
+                for (int x = 0; x < a.Width; x++)
+                {
+                    double d = 0;
+                    for (int c = 0; c < 3; c++) d = Math.Max(d, Math.Abs(a[x, y, c] - b[x, y, c]) * 255.0);
+                    sum += d;
+                    if (d > 2) overTwo++;
+                    if (d > 16) overSixteen++;
+                }
+            return new FrameDifference { Mean = sum / n, ShareOverTwo = (double)overTwo / n, OverSixteen = overSixteen };
+        }
+    }
+
     public sealed class BenchResult
     {
         public string CommandLine = "Tools~/bench";
@@ -84,6 +110,8 @@ namespace SailingPlus.ARWater.Tools.Bench
         // The preview's passes the frame time leaves out, with their medians over all configurations.
         public IReadOnlyList<(string Pass, double MedianMs)> LeftOutPasses = Array.Empty<(string, double)>();
         public IReadOnlyList<ReflectionAtPose> ReflectionByPose = Array.Empty<ReflectionAtPose>();
+        // The all-effects frame with URP's opaque texture at full size against 2x Bilinear (null: not measured).
+        public FrameDifference OpaqueFullAgainstDownsampled;
 
         public FrameTiming TimingOf(BenchConfiguration c) => Timings.FirstOrDefault(t => t.Configuration.Id == c.Id);
         public FrameTiming BaseTiming => TimingOf(BenchConfiguration.Base);

@@ -55,6 +55,7 @@ namespace SailingPlus.ARWater.Tools.Bench
             // The simulated phone camera is not timed; rendering it at 1x instead of 2x only saves bench time.
             CameraSupersampling = 1,
             Capture = Captures.Frame,
+            OpaqueDownsampling = c.OpaqueDownsampling,
             EnvironmentDepth = c.Depth ? EnvironmentDepthLevel.DepthTexture : EnvironmentDepthLevel.None,
             // The preview's ripples: the white boat sailing on the water through the bench's frames (at its place at 1 s:
             // its wake is added every frame, a Sources pass each) and a tap's ring.
@@ -88,7 +89,7 @@ namespace SailingPlus.ARWater.Tools.Bench
                 || (c.Ripples && (step == null || sources == null))) return null;
             var passes = AdrenoEstimate.Of(width, height, t.FeedScale, t.FeedReaders != CameraFeedReaders.None,
                 water, t.WaterFragments, caustics, t.CausticsFragments, plane, t.ReflectionPixelsDrawn, t.ReflectionWidth, t.ReflectionHeight,
-                c.Depth, t.OpaqueCopy);
+                c.Depth, t.OpaqueCopy ? c.OpaqueDownsampling : 0);
             if (c.Ripples) passes.InsertRange(0, AdrenoEstimate.Ripples(step, sources, t.RippleCells, t.RippleStepPasses, t.RippleSourcePasses));
             return passes;
         }
@@ -251,6 +252,13 @@ namespace SailingPlus.ARWater.Tools.Bench
                 }
                 result.Timings = timings;
                 result.ReflectionByPose = ReflectionByPose(renderer, options, options.Warmup * FrameInterval);
+                if (configurations.Any(c => c.Id == "all") && configurations.Any(c => c.Id == BenchConfiguration.OpaqueFullId))
+                {
+                    double time = options.Warmup * FrameInterval;
+                    var downsampled = renderer.Render(SettingsOf(BenchConfiguration.Find("all"), options.Width, options.Height, time, pose)).Frame;
+                    var full = renderer.Render(SettingsOf(BenchConfiguration.Find(BenchConfiguration.OpaqueFullId), options.Width, options.Height, time, pose)).Frame;
+                    result.OpaqueFullAgainstDownsampled = FrameDifference.Of(full, downsampled);
+                }
                 result.LeftOutPasses = leftOut.Select(kv => (kv.Key, FrameStatistics.MedianOf(kv.Value))).ToList();
             }
         }

@@ -71,6 +71,14 @@ namespace SailingPlus.ARWater.Tools.Bench
             sb.Append(ReflectionBoundsSection(r));
             sb.Append('\n');
 
+            string opaque = OpaqueDownsamplingSection(r);
+            if (opaque != null)
+            {
+                sb.Append("## Refraction and URP's opaque-texture downsampling\n\n");
+                sb.Append(opaque);
+                sb.Append('\n');
+            }
+
             sb.Append("## Frame-budget governor on scripted traces\n\n");
             sb.Append(GovernorTraces.Section());
             sb.Append('\n');
@@ -81,7 +89,9 @@ namespace SailingPlus.ARWater.Tools.Bench
                       $"the package's, and are left out). Adreno columns: ir3 for an Adreno {AdrenoCompiler.Gpu}, fed the GLES 3.00 source the " +
                       "compile API writes; `instr` = instruction slots per fragment including nops, `non_nops` = without them, `tex_total` = " +
                       "texture fetches (including pre-dispatch prefetches), `full_regs` = vec4 registers, `max_waves` = waves per SP the " +
-                      "register use allows (16 at most).\n\n");
+                      "register use allows (16 at most), `half ALU` = the share of the per-pixel program's ALU instructions (ir3 categories " +
+                      "2 to 4, interpolation left out) that write a half register, from ir3's disassembly (`Ir3Disassembly`): the math " +
+                      "`half` and mediump let run at fp16.\n\n");
             if (r.AdrenoNote != null) sb.Append(r.AdrenoNote).Append("\n\n");
             sb.Append(ShaderTable(r));
             sb.Append('\n');
@@ -343,14 +353,70 @@ namespace SailingPlus.ARWater.Tools.Bench
             return paren > 0 ? pass.Substring(0, paren) : pass;
         }
 
+        // "42 % of 183": the share of ALU instructions writing half registers, or "–" without a disassembly.
+        public static string HalfShare(AdrenoStats a)
+        {
+            if (a?["alu"] is not int alu || a["alu_half"] is not int half || alu <= 0) return "–";
+            return string.Format(CultureInfo.InvariantCulture, "{0:0} % of {1}", 100.0 * half / alu, alu);
+        }
+
+        // URP asset's m_OpaqueDownsampling (Downsampling: None, _2xBilinear, _4xBox, _4xBilinear) in words.
+        public static string DownsamplingName(int value) => value switch
+        {
+            0 => "None",
+            1 => "2x Bilinear",
+            2 => "4x Box",
+            3 => "4x Bilinear",
+            _ => $"unknown ({value})",
+        };
+
+        // The sample's URP asset's Opaque Downsampling, or null when the file or the field is missing.
+        public static int? SampleOpaqueDownsampling()
+        {
+            string path = System.IO.Path.Combine(RepoPaths.Root, "Samples~", "ARWaterDemo", "Settings", "ARWaterDemo_URP.asset");
+            if (!System.IO.File.Exists(path)) return null;
+            var m = System.Text.RegularExpressions.Regex.Match(System.IO.File.ReadAllText(path), @"\bm_OpaqueDownsampling: (\d+)");
+            return m.Success ? int.Parse(m.Groups[1].Value, CultureInfo.InvariantCulture) : null;
+        }
+
+        // `all` (2x Bilinear, URP's default) against `all-opaque-full` (None): cost and look in the same run.
+        public static string OpaqueDownsamplingSection(BenchResult r)
+        {
+            var down = r.Timings.FirstOrDefault(t => t.Configuration.Id == "all");
+            var full = r.Timings.FirstOrDefault(t => t.Configuration.Id == BenchConfiguration.OpaqueFullId);
+            if (down == null || full == null) return null;
+            var sb = new StringBuilder();
+            sb.Append("Refraction reads URP's opaque texture, the copy URP makes after the opaques at the URP asset's Opaque Downsampling. " +
+                      "The same frames with every effect, the copy at half size per axis (2x Bilinear, URP's default) and at the camera's " +
+                      $"size (None, `{BenchConfiguration.OpaqueFullId}`), in this run:\n\n");
+            var t = new MarkdownTable("opaque texture", "configuration", "frame median (ms)", "opaque texture copy (ms)>", "water pass (ms)>", "Adreno 619 estimate (ms)>");
+            foreach (var (name, x) in new[] { ("2x Bilinear", down), ("None", full) })
+                t.Add(name, $"`{x.Configuration.Id}`", F(x.Frame.Median, 1), F(x.PassMedian("opaque texture copy"), 1), F(x.PassMedian(WaterPass), 1),
+                    x.Estimate == null ? None : "estimate " + F(x.EstimateMs, 2));
+            sb.Append(t.ToString()).Append('\n');
+            var d = r.OpaqueFullAgainstDownsampled;
+            if (d != null)
+                sb.Append(string.Format(CultureInfo.InvariantCulture,
+                    "The look: the frame with the full-size copy differs from the 2x Bilinear one by a mean of {0:0.00}/255, {1:0.00} % of its " +
+                    "pixels by more than 2/255 and {2} pixels by more than 16/255, all where the water refracts.", d.Mean, 100 * d.ShareOverTwo, d.OverSixteen));
+            // Better trade: the cheaper copy unless the look it gives up is more than a byte on average.
+            bool halfWins = full.Frame.Median > down.Frame.Median && (d == null || d.Mean < 1.0);
+            sb.Append(halfWins
+                ? " 2x Bilinear is the better trade: the full-size copy costs more and changes the frame by well under a byte on average."
+                : " Here the full-size copy is not clearly worse: the trade is open.");
+            int? sample = SampleOpaqueDownsampling();
+            sb.Append($" The sample's URP asset (`Samples~/ARWaterDemo/Settings/ARWaterDemo_URP.asset`) uses {(sample is int v ? DownsamplingName(v) : "no recorded setting")}.\n");
+            return sb.ToString();
+        }
+
         public static string ShaderTable(BenchResult r)
         {
-            var t = new MarkdownTable("configuration", "shader", "variant", "samples>", "arith>", "instr>", "non_nops>", "tex_total>", "full_regs>", "max_waves>");
+            var t = new MarkdownTable("configuration", "shader", "variant", "samples>", "arith>", "instr>", "non_nops>", "tex_total>", "full_regs>", "max_waves>", "half ALU>");
             foreach (var s in r.Shaders)
             {
                 var a = s.Adreno?.Stats;
                 t.Add($"`{s.Configuration.Id}`", s.Role, s.VariantLabel, I(s.Spirv.TextureSamples), I(s.Spirv.Arithmetic),
-                    I(a?["instr"]), I(a?["non_nops"]), I(a?["tex_total"]), I(a?["full_regs"]), I(a?["max_waves"]));
+                    I(a?["instr"]), I(a?["non_nops"]), I(a?["tex_total"]), I(a?["full_regs"]), I(a?["max_waves"]), HalfShare(a));
             }
             var sb = new StringBuilder(t.ToString());
             foreach (var failed in r.Shaders.Where(s => s.Adreno?.Error != null).GroupBy(s => s.Adreno.Error))

@@ -409,7 +409,8 @@ namespace SailingPlus.ARWater.Tools.Preview
                 // _DepthTestBias (ARWaterDepthTestPosition): the same scaling about the camera here.
                 float bias = water.GetFloat("_DepthTestBias");
                 var pulled = Matrix4x4.Translate(camera.Position) * Matrix4x4.Scale(Vector3.one * (1f - bias)) * Matrix4x4.Translate(-camera.Position);
-                if (settings.Effects.Caustics) result.CausticsFragments = Coverage(timings, _causticsMesh, pulled * causticsTransform, camera, globals, globalTextures);
+                // The plane draws only with Caustics Target Plane (CausticsPlane disables its renderer otherwise).
+                if (settings.Effects.Caustics && settings.Effects.CausticsTarget == CausticsTarget.Plane) result.CausticsFragments = Coverage(timings, _causticsMesh, pulled * causticsTransform, camera, globals, globalTextures);
                 if (settings.Effects.Water) result.WaterFragments = Coverage(timings, _waterMesh, pulled * waterTransform, camera, globals, globalTextures);
             }
             return result;
