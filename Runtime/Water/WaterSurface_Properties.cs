@@ -10,7 +10,7 @@ namespace SailingPlus.ARWater
         [SerializeField, Tooltip("The water material (a Sailing+/AR Water/Water material). Empty: the MeshRenderer's material. The component renders with its own copy and never changes this asset.")]
         Material _material = null;
 
-        [SerializeField, Tooltip("Width (local X) and length (local Z) of the water, world units. The component builds its quad mesh from it.")]
+        [SerializeField, Tooltip("Width (local X) and length (local Z) of the water, in local units (world units at a scale of 1). The component builds its quad mesh from it.")]
         Vector2 _size = new Vector2(1f, 1f);
 
         [SerializeField, Tooltip("The package's ARWaterVariants collection (Shaders/). A player build keeps only the effect variants its materials use or a collection it references lists; this keeps every variant the component switches at run time, and warms them up when the water is enabled.")]
@@ -27,7 +27,8 @@ namespace SailingPlus.ARWater
         }
 
         /// <summary>
-        /// Width (local X) and length (local Z) of the water, world units. The component builds its quad mesh from it.
+        /// Width (local X) and length (local Z) of the water, in local units (world units at a scale of 1; see
+        /// <see cref="WaterSurface.worldSize"/>). The component builds its quad mesh from it.
         /// </summary>
         public Vector2 size
         {
