@@ -11,8 +11,8 @@ using static SailingPlus.ARWater.Tools.Tests.Emulation.AssetTestSupport;
 namespace SailingPlus.ARWater.Tools.Tests.Emulation
 {
     // The package's setup fixes (Editor/SetupFixes.cs) on the sample scene loaded in Edit Mode: they go through
-    // Undo, SetDirty and the Tag Manager's SerializedObject. (SetupContext.Gather itself waits for the emulated
-    // XROrigin.Camera and ARCameraManager, which the AR stand-in still leaves Missing().)
+    // Undo, SetDirty and the Tag Manager's SerializedObject. (SetupContext.Gather, which reads the scene for the checks,
+    // runs emulated too: ARWaterProjectValidation's and NormalMapImportCheckTests' tests go through it.)
     [NonParallelizable]
     public class EditorSetupFixTests
     {
