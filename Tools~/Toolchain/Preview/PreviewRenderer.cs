@@ -27,7 +27,13 @@ namespace SailingPlus.ARWater.Tools.Preview
     // Each numbered step is submitted on its own, so FrameResult.Timings has per-pass device times.
     public sealed class PreviewRenderer : IDisposable
     {
-        const TextureFormat ColorFormat = TextureFormat.Rgba16Float;   // URP's HDR camera target (R11G11B10 cannot be blitted on lavapipe)
+        // The reflection's target and the preview's own layers: float, standing in for PlanarReflection's B10G11R11 (which
+        // lavapipe cannot blit).
+        const TextureFormat ColorFormat = TextureFormat.Rgba16Float;
+        // The main camera's target and URP's opaque copy of it: the sample's URP asset has HDR off, so URP 17.0.4 renders
+        // into SystemInfo.GetGraphicsFormat(DefaultFormat.LDR) (UniversalRenderPipelineCore.MakeRenderTextureGraphicsFormat),
+        // R8G8B8A8_SRGB in a Linear project; the opaque texture copies the camera target's format.
+        const TextureFormat CameraColorFormat = TextureFormat.Rgba8Srgb;
         const TextureFormat DepthFormat = TextureFormat.Depth32Float;
 
         public static string ShaderFolder => Path.Combine(RepoPaths.Tools, "Toolchain", "Preview", "Shaders");
@@ -823,9 +829,9 @@ namespace SailingPlus.ARWater.Tools.Preview
                 CameraImage = _gpu.CreateTexture(s.Width, s.Height, TextureFormat.Rgba8Srgb),
                 Reflection = _gpu.CreateTexture(reflectionSize.x, reflectionSize.y, ColorFormat),
                 ReflectionDepth = _gpu.CreateTexture(reflectionSize.x, reflectionSize.y, DepthFormat),
-                Color = _gpu.CreateTexture(s.Width, s.Height, ColorFormat),
+                Color = _gpu.CreateTexture(s.Width, s.Height, CameraColorFormat),
                 Depth = _gpu.CreateTexture(s.Width, s.Height, DepthFormat),
-                Opaque = _gpu.CreateTexture(Math.Max(1, s.Width / s.OpaqueDownsampling), Math.Max(1, s.Height / s.OpaqueDownsampling), ColorFormat),
+                Opaque = _gpu.CreateTexture(Math.Max(1, s.Width / s.OpaqueDownsampling), Math.Max(1, s.Height / s.OpaqueDownsampling), CameraColorFormat),
                 Output = _gpu.CreateTexture(s.Width, s.Height, TextureFormat.Rgba8Srgb),
             };
             foreach (var t in new[] { _targets.WorldColor, _targets.CameraImage, _targets.Reflection, _targets.Color, _targets.Opaque })
