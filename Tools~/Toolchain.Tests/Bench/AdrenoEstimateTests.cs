@@ -77,6 +77,29 @@ namespace SailingPlus.ARWater.Tools.Tests.Bench
             Assert.That(AdrenoEstimate.Total(all), Is.GreaterThan(AdrenoEstimate.Total(baseline)));
         }
 
+        // The estimate costs the depth copy wherever the frame made one: refraction's leak test as well as the depth tier.
+        [Test]
+        public void TheEstimateCostsTheDepthCopyTheFrameMade()
+        {
+            AdrenoResult Ir3(string line) => AdrenoResult.FromToolOutput("x", 0, line, "");
+            var all = BenchConfiguration.Find("all");
+            var result = new BenchResult
+            {
+                Shaders = new[]
+                {
+                    new ShaderCost { Configuration = all, Role = ShaderCosts.WaterRole, Adreno = Ir3("file=x gpu=619 instr=254 non_nops=223 tex_total=6 full_regs=6 max_waves=16") },
+                    new ShaderCost { Configuration = all, Role = ShaderCosts.BackgroundPlaneRole, Adreno = Ir3("file=x gpu=619 instr=6 non_nops=6 tex_total=1 full_regs=2 max_waves=16") },
+                },
+            };
+            var t = new FrameTiming { Configuration = all, WaterFragments = 500_000, ReflectionWidth = 540, ReflectionHeight = 512, ReflectionPixelsDrawn = 276_480, DepthCopy = true };
+            Assert.That(all.Depth, Is.False, "not the depth tier");
+            var passes = FrameBench.EstimateOf(result, all, t, 1080, 2400);
+            Assert.That(passes.Select(p => p.Pass), Has.Member("depth texture copy"));
+            Assert.That(passes.Single(p => p.Pass == "depth texture copy").Bytes, Is.EqualTo(3.0 * 1080 * 2400 * AdrenoEstimate.DepthBytes));
+            t.DepthCopy = false;
+            Assert.That(FrameBench.EstimateOf(result, all, t, 1080, 2400).Select(p => p.Pass), Has.No.Member("depth texture copy"));
+        }
+
         [Test]
         public void ThePreviewCountsTheFragmentsEachSurfaceShadesAndWhatReadsTheFeed()
         {
@@ -102,6 +125,11 @@ namespace SailingPlus.ARWater.Tools.Tests.Bench
             Assert.That(baseline.Timings.Select(t => t.Pass), Has.None.StartsWith("camera feed copy"), "nothing reads the feed: no copy");
 
             Assert.That(Frame("low").FeedReaders, Is.EqualTo(CameraFeedReaders.AnalyticReflection));
+
+            // URP's depth texture: copied for refraction's leak test, not for the base shader.
+            Assert.That(all.DepthTextureCopied, Is.True, "refraction's leak test reads _CameraDepthTexture");
+            Assert.That(baseline.DepthTextureCopied, Is.False);
+            Assert.That(baseline.Timings.Select(t => t.Pass), Has.None.StartsWith("depth texture copy"));
 
             // Closer, the water covers more of the screen (planted: a count that ignores the pose fails).
             var close = FrameBench.SettingsOf(BenchConfiguration.Base, w, h, 1.0, CameraPath.Named("close"));

@@ -18,6 +18,7 @@ namespace SailingPlus.ARWater.Tools.Bench
         public CameraFeedReaders FeedReaders;                  // None: the camera-feed copy was skipped (nothing reads it)
         public float FeedScale = 0.5f;                         // ARCameraFeed's scale the preview used
         public bool OpaqueCopy = true;                         // URP's opaque texture copied
+        public bool DepthCopy;                                 // URP's depth texture copied (leak test or depth tier)
         public long RippleCells;                               // the ripple grid's cells (0: no ripples)
         public int RippleStepPasses, RippleSourcePasses;       // the ripple shader's passes the estimated frame ran
         public List<PassEstimate> Estimate;                    // Adreno 619 estimate; null without ir3 statistics

@@ -89,7 +89,7 @@ namespace SailingPlus.ARWater.Tools.Bench
                 || (c.Ripples && (step == null || sources == null))) return null;
             var passes = AdrenoEstimate.Of(width, height, t.FeedScale, t.FeedReaders != CameraFeedReaders.None,
                 water, t.WaterFragments, caustics, t.CausticsFragments, plane, t.ReflectionPixelsDrawn, t.ReflectionWidth, t.ReflectionHeight,
-                c.Depth, t.OpaqueCopy ? c.OpaqueDownsampling : 0);
+                t.DepthCopy, t.OpaqueCopy ? c.OpaqueDownsampling : 0);
             if (c.Ripples) passes.InsertRange(0, AdrenoEstimate.Ripples(step, sources, t.RippleCells, t.RippleStepPasses, t.RippleSourcePasses));
             return passes;
         }
@@ -229,6 +229,7 @@ namespace SailingPlus.ARWater.Tools.Bench
                     t.FeedReaders = frame.FeedReaders;
                     t.FeedScale = frame.FeedScale;
                     t.OpaqueCopy = s.OpaqueTexture;
+                    t.DepthCopy = frame.DepthTextureCopied;
                     t.RippleCells = frame.RippleCells;
                     t.RippleStepPasses = frame.RippleStepPasses;
                     t.RippleSourcePasses = frame.RippleSourcePasses;

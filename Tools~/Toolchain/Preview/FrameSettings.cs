@@ -202,6 +202,8 @@ namespace SailingPlus.ARWater.Tools.Preview
         public string ReflectionNote;    // why the planar reflection was skipped, if it was
         public CameraFeedReaders FeedReaders;   // what read the camera-feed copy (None: ARCameraFeed skipped it)
         public float FeedScale;                  // the copy's scale for those readers (CameraFeedDemand.Scale)
+        // URP's depth texture was copied after the opaques: for refraction's leak test or the depth tier.
+        public bool DepthTextureCopied;
         public IReadOnlyList<string> PackageLog; // what the package's components logged while they decided the frame
         // Captures.Coverage: pixels of the main camera the water and the caustics plane shade (their mesh drawn alone,
         // depth-tested against the frame's opaques; a pixel counts once); -1 when not captured or not drawn.

@@ -358,6 +358,7 @@ namespace SailingPlus.ARWater.Tools.Preview
                 _targets.DepthTexture ??= _gpu.CreateTexture(w, h, DepthFormat);
                 _samplers[_targets.DepthTexture] = SamplerDesc.PointClamp;
                 Timed(timings, "depth texture copy", cmd => cmd.Copy(_targets.Depth, _targets.DepthTexture));
+                result.DepthTextureCopied = true;
                 globalTextures["_CameraDepthTexture"] = _targets.DepthTexture;
             }
             if (settings.OpaqueTexture)
