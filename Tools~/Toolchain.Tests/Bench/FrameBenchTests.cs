@@ -3,6 +3,8 @@ using NUnit.Framework;
 using SailingPlus.ARWater.Tools.Bench;
 using SailingPlus.ARWater.Tools.Images;
 using SailingPlus.ARWater.Tools.Preview;
+using SailingPlus.ARWater.Tools.Vulkan;
+using UnityEngine.Experimental.Rendering;
 
 namespace SailingPlus.ARWater.Tools.Tests.Bench
 {
@@ -71,6 +73,12 @@ namespace SailingPlus.ARWater.Tools.Tests.Bench
             Assert.That((frame.Reflection.Width, frame.Reflection.Height), Is.EqualTo((32, 64)), "half width, half height");
             long covered = FrameBench.CoveredPixels(frame.Reflection);
             Assert.That(covered, Is.GreaterThan(0).And.LessThanOrEqualTo(32 * 64));
+            // In the format PlanarReflection chose: with its defaults (no HDR) 8-bit sRGB in the sample's Linear project,
+            // a quarter of the bytes the preview's float layers take.
+            Assert.That(frame.ReflectionTextureFormat, Is.EqualTo(TextureFormat.Rgba8Srgb));
+            Assert.That(PreviewRenderer.ReflectionTargetFormat(GraphicsFormat.R8G8B8A8_UNorm), Is.EqualTo(TextureFormat.Rgba8Unorm), "a Gamma project");
+            Assert.That(PreviewRenderer.ReflectionTargetFormat(GraphicsFormat.B10G11R11_UFloatPack32), Is.EqualTo(TextureFormat.Rgba16Float), "HDR");
+            Assert.Throws<System.ArgumentOutOfRangeException>(() => PreviewRenderer.ReflectionTargetFormat(GraphicsFormat.None));
 
             // Refraction's leak test needs URP's depth copy, which a phone runs; the depth tier adds the simulated depth
             // image, which it does not.

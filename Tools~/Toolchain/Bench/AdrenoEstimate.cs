@@ -50,8 +50,8 @@ namespace SailingPlus.ARWater.Tools.Bench
     // final blit and CPU work) is left out: compare configurations, or their differences with the paper's deltas.
     public static class AdrenoEstimate
     {
-        // Bytes per pixel on the phone: RGBA8 camera feed and colour (HDR off in the sample), B10G11R11 reflection
-        // (PlanarReflection's choice where supported), 32-bit depth.
+        // Bytes per pixel on the phone: RGBA8 camera feed and colour (HDR off in the sample), RGBA8 reflection
+        // (PlanarReflection's default; its HDR choice, B10G11R11, is 4 bytes too), 32-bit depth.
         public const int ColorBytes = 4, ReflectionBytes = 4, DepthBytes = 4;
 
         // Cycles per fragment: ALU issue slots (nops only where too few waves hide them) against texture fetches at

@@ -1,6 +1,7 @@
 using System;
 using System.Collections.Generic;
 using SailingPlus.ARWater.Tools.Images;
+using SailingPlus.ARWater.Tools.Vulkan;
 using UnityEngine;
 
 namespace SailingPlus.ARWater.Tools.Preview
@@ -190,6 +191,7 @@ namespace SailingPlus.ARWater.Tools.Preview
         public Image CameraFeed;
         public Image Reflection;         // the reflection as the water reads it: the rendered part resampled into the full texture
         public Image ReflectionTexture;  // the texture PlanarReflection rendered, as it is (rows top first)
+        public TextureFormat ReflectionTextureFormat; // its format on lavapipe (PreviewRenderer.ReflectionTargetFormat)
         public Image OpaqueTexture;
         public float[] CausticsLayer;    // linear RGBA per pixel, rows top first: what the caustics fragments output
         public UnityCamera Camera;

@@ -42,6 +42,7 @@ namespace SailingPlus.ARWater.Tools.Preview
         public EnvironmentDepthLevel DepthLevel;        // what ARWaterDepth (or the stills, standing in for it) published for the AR camera
         public float ReflectionScale;             // PlanarReflection.textureScale
         public Vector2Int ReflectionFullSize;     // the full reflection texture for the AR camera, as PlanarReflection sizes it
+        public UnityEngine.Experimental.Rendering.GraphicsFormat ReflectionFormat; // PlanarReflection.textureFormat (None before it first rendered)
         public UMaterial Water;                   // WaterSurface.runtimeMaterial as the AR camera rendered with it
         public UMaterial Caustics;                // CausticsPlane.runtimeMaterial (drawn only in the plane mode)
         public bool CausticsPlaneDrawn;
@@ -147,6 +148,7 @@ namespace SailingPlus.ARWater.Tools.Preview
                     ReflectionTextureRules.EffectiveScale(reflection.textureScale, runs.maximumReflectionScale));
                 frame.Water = water.runtimeMaterial != null ? new UMaterial(water.runtimeMaterial) : null;
                 frame.Reflection = reflection.lastDecision;
+                frame.ReflectionFormat = reflection.textureFormat;
                 foreach (RenderedCamera c in _recorder.Cameras)
                     if (PlanarReflection.IsReflectionCamera(c.Camera)) frame.Mirror = c;
                 if (frame.Reflection != ReflectionDecision.Render) frame.Mirror = null;

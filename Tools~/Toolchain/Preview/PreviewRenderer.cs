@@ -27,8 +27,7 @@ namespace SailingPlus.ARWater.Tools.Preview
     // Each numbered step is submitted on its own, so FrameResult.Timings has per-pass device times.
     public sealed class PreviewRenderer : IDisposable
     {
-        // The reflection's target and the preview's own layers: float, standing in for PlanarReflection's B10G11R11 (which
-        // lavapipe cannot blit).
+        // The preview's own layers: float.
         const TextureFormat ColorFormat = TextureFormat.Rgba16Float;
         // The main camera's target and URP's opaque copy of it: the sample's URP asset has HDR off, so URP 17.0.4 renders
         // into SystemInfo.GetGraphicsFormat(DefaultFormat.LDR) (UniversalRenderPipelineCore.MakeRenderTextureGraphicsFormat),
@@ -66,12 +65,12 @@ namespace SailingPlus.ARWater.Tools.Preview
                 return Feed = feed;
             }
 
-            public void SizeReflection(GpuContext gpu, int width, int height)
+            public void SizeReflection(GpuContext gpu, int width, int height, TextureFormat format)
             {
-                if (Reflection.Width == width && Reflection.Height == height) return;
+                if (Reflection.Width == width && Reflection.Height == height && Reflection.Format == format) return;
                 Reflection.Dispose();
                 ReflectionDepth.Dispose();
-                Reflection = gpu.CreateTexture(width, height, ColorFormat);
+                Reflection = gpu.CreateTexture(width, height, format);
                 ReflectionDepth = gpu.CreateTexture(width, height, DepthFormat);
             }
 
@@ -303,7 +302,7 @@ namespace SailingPlus.ARWater.Tools.Preview
                 {
                     // The texture PlanarReflection rendered into: the part of the full one the water reads.
                     _samplers.Remove(_targets.Reflection);
-                    _targets.SizeReflection(_gpu, mirror.PixelWidth, mirror.PixelHeight);
+                    _targets.SizeReflection(_gpu, mirror.PixelWidth, mirror.PixelHeight, ReflectionTargetFormat(package.ReflectionFormat));
                     _samplers[_targets.Reflection] = SamplerDesc.LinearClamp;
                     Timed(timings, "planar reflection (mirrored camera)", cmd =>
                     {
@@ -318,6 +317,7 @@ namespace SailingPlus.ARWater.Tools.Preview
                     });
                     water.SetTexture("_ReflectionTex", _targets.Reflection);
                     result.ReflectionRendered = true;
+                    result.ReflectionTextureFormat = _targets.Reflection.Format;
                     // Where that texture lies in the view, from the remap the water got (ReflectionViewport.UVTransform:
                     // uv' = uv * xy + zw maps the viewport onto [0,1]).
                     float[] uv = water.Get("_ReflectionUVTransform");
@@ -471,6 +471,16 @@ namespace SailingPlus.ARWater.Tools.Preview
             }
             return m;
         }
+
+        // The reflection target in the format PlanarReflection chose (ReflectionTextureRules.ChooseFormat): 8-bit RGBA
+        // by default; its HDR choice B10G11R11 stood in for by RGBA16F, which lavapipe can also blit.
+        public static TextureFormat ReflectionTargetFormat(UnityEngine.Experimental.Rendering.GraphicsFormat format) => format switch
+        {
+            UnityEngine.Experimental.Rendering.GraphicsFormat.R8G8B8A8_SRGB => TextureFormat.Rgba8Srgb,
+            UnityEngine.Experimental.Rendering.GraphicsFormat.R8G8B8A8_UNorm => TextureFormat.Rgba8Unorm,
+            UnityEngine.Experimental.Rendering.GraphicsFormat.B10G11R11_UFloatPack32 => TextureFormat.Rgba16Float,
+            _ => throw new ArgumentOutOfRangeException(nameof(format), format, "not a format PlanarReflection chooses"),
+        };
 
         static bool RefractionDepth(FrameSettings s) => s.Effects.Water && s.Effects.Refraction && s.OpaqueTexture && s.DepthTexture;
 
