@@ -159,6 +159,29 @@ namespace SailingPlus.ARWater.Tools.Tests.Bench
             Assert.That(GovernorTraces.Section(), Does.Contain("29 (1.0 s): High → Medium"));
         }
 
+        // Next to the paper's rows: a configuration whose estimate holds the leak test's depth copy says how much of it that is.
+        [Test]
+        public void TheReadingNamesTheDepthCopyThePapersRefractionDoesWithout()
+        {
+            FrameTiming Timing(string id, params PassEstimate[] passes) => new FrameTiming
+            {
+                Configuration = BenchConfiguration.Find(id), Frame = FrameStatistics.Of(new[] { 1.0 }), Estimate = passes.ToList(),
+            };
+            var water = new PassEstimate { Pass = "water", Fragments = 1_000_000, CyclesPerFragment = 83.2 };
+            var r = new BenchResult
+            {
+                Timings = new[]
+                {
+                    Timing("base", water),
+                    Timing("refraction", water, new PassEstimate { Pass = "depth texture copy", Bytes = 17e6 }),
+                    Timing("distortion", water),
+                },
+            };
+            string Row(string effect) => PerformanceMarkdown.EstimateSection(r).Split('\n').Single(l => l.StartsWith("| " + effect + " "));
+            Assert.That(Row("Refraction"), Does.Contain("1.00 ms of the estimate is URP's depth copy for refraction's leak test"));
+            Assert.That(Row("Texture Distortion"), Does.Not.Contain("depth copy"));
+        }
+
         [Test]
         public void WithoutAdrenoStatisticsTheEstimateSaysSo()
         {

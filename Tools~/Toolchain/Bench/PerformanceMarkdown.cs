@@ -316,6 +316,10 @@ namespace SailingPlus.ARWater.Tools.Bench
                 else if (est >= paper) reading = "consistent: the paper's delta is a lower bound (what a frame already near the cap lost)";
                 else reading = $"the estimate is {F(paper - est, 1)} ms short of what the paper measured: CPU work (for the reflection a second " +
                                "camera's culling and submission), vertex and binning work, the paper's own shaders and Qualcomm's compiler are not in it";
+                // The paper's refraction has no leak test, so its frame makes no depth copy.
+                var depthCopy = x?.Estimate?.FirstOrDefault(p => p.Pass == "depth texture copy");
+                if (double.IsFinite(est) && paper > 0.0 && depthCopy != null)
+                    reading += $"; {F(depthCopy.Ms, 2)} ms of the estimate is URP's depth copy for refraction's leak test, which the paper's refraction does without";
                 cmp.Add(row.Effect, F(paper, 1), $"`{c.Id}`", F(est, 2), reading);
             }
             sb.Append(cmp).Append('\n');
