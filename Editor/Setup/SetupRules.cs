@@ -220,15 +220,35 @@ namespace SailingPlus.ARWater.Editor
 
         // The shader decodes RG itself and reads B as data (ARWaterUnpackNormalRG): a Normal map import drops B (it
         // becomes z, a bright wash of caustics) and, where Unity encodes normal maps DXT5nm-style, moves the normal
-        // to AG; an sRGB import decodes the data as colour.
+        // to AG; every other type but Default prepares the texels for its own use (one channel, lightmap encoding, no
+        // mipmaps, a light's cookie); an sRGB import decodes the data as colour.
         static void EvaluateNormalMapImport(SetupInputs s, List<SetupIssue> issues)
         {
             string what = s.normalMapTextureType == TextureImporterType.NormalMap ? "is imported as a Normal map"
+                : s.normalMapTextureType != TextureImporterType.Default
+                    ? "is imported as " + TypeLabel(s.normalMapTextureType) + ", which Unity prepares for that use (its channels, encoding, mipmaps or wrapping)"
                 : s.normalMapSrgb ? "is imported with sRGB on, which decodes its data as colour" : null;
             if (what == null) return;
             issues.Add(new SetupIssue(SetupCheck.NormalMapImport, SetupSeverity.Warning,
                 "The water's normal map (" + s.normalMapPath + ") " + what + ": the water reads the ripples' slopes from RG and its caustics from B (Textures/WaterWaves.png's layout). Set Texture Type to Default and turn sRGB off, or use the package's Textures/WaterWaves.png.",
                 SetupFix.None));
+        }
+
+        // The Texture Type menu's labels (Unity 6 Texture Import Settings).
+        static string TypeLabel(TextureImporterType type)
+        {
+            switch (type)
+            {
+                case TextureImporterType.GUI: return "Editor GUI and Legacy GUI";
+                case TextureImporterType.Sprite: return "Sprite (2D and UI)";
+                case TextureImporterType.Cursor: return "Cursor";
+                case TextureImporterType.Cookie: return "Cookie";
+                case TextureImporterType.Lightmap: return "Lightmap";
+                case TextureImporterType.DirectionalLightmap: return "Directional Lightmap";
+                case TextureImporterType.Shadowmask: return "Shadowmask";
+                case TextureImporterType.SingleChannel: return "Single Channel";
+                default: return type.ToString();
+            }
         }
 
         static void EvaluateLightEstimation(SetupInputs s, List<SetupIssue> issues)

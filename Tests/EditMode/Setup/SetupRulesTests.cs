@@ -280,6 +280,27 @@ namespace SailingPlus.ARWater.Tests
             Assert.That(Single(s, SetupCheck.NormalMapImport).message, Does.Contain("imported as a Normal map:"));
         }
 
+        // Every Texture Type but Default prepares the texels for another use: one channel, a lightmap's encoding, no
+        // mipmaps, a light's cookie. Each is a warning that names the type.
+        [TestCase(UnityEditor.TextureImporterType.SingleChannel, "Single Channel")]
+        [TestCase(UnityEditor.TextureImporterType.Lightmap, "Lightmap")]
+        [TestCase(UnityEditor.TextureImporterType.DirectionalLightmap, "Directional Lightmap")]
+        [TestCase(UnityEditor.TextureImporterType.Shadowmask, "Shadowmask")]
+        [TestCase(UnityEditor.TextureImporterType.Sprite, "Sprite (2D and UI)")]
+        [TestCase(UnityEditor.TextureImporterType.GUI, "Editor GUI and Legacy GUI")]
+        [TestCase(UnityEditor.TextureImporterType.Cursor, "Cursor")]
+        [TestCase(UnityEditor.TextureImporterType.Cookie, "Cookie")]
+        public void ANormalMapOfAnyOtherTextureTypeIsAWarningThatNamesIt(UnityEditor.TextureImporterType type, string label)
+        {
+            SetupInputs s = Good();
+            s.normalMapPath = "Assets/MyRipples.png";
+            s.normalMapTextureType = type;
+            SetupIssue issue = Single(s, SetupCheck.NormalMapImport);
+            Assert.That(issue.severity, Is.EqualTo(SetupSeverity.Warning));
+            Assert.That(issue.message, Does.StartWith("The water's normal map (Assets/MyRipples.png) is imported as " + label + ", which Unity prepares for that use")
+                .And.EndWith("Set Texture Type to Default and turn sRGB off, or use the package's Textures/WaterWaves.png."));
+        }
+
         [Test]
         public void ANormalMapImportedWithSrgbOnIsAWarning()
         {
