@@ -28,6 +28,9 @@ namespace SailingPlus.ARWater.Tools.Textures
         // Read/Write: a CPU copy scripts can read (the flow map, for WaterSurface.SampleFlow).
         public bool Readable { get; set; }
 
+        // Android's TextureImporterFormat (Astc.Automatic: not overridden).
+        public int AndroidFormat { get; set; } = Astc.Automatic;
+
         public static TextureImportSettings LinearData(bool clamp, bool readable = false)
             => new TextureImportSettings { TextureType = 0, SRgb = false, WrapMode = clamp ? 1 : 0, Readable = readable };
 
@@ -42,7 +45,8 @@ namespace SailingPlus.ARWater.Tools.Textures
         public const int WrapRepeat = 0, WrapClamp = 1;
         public const int TypeDefault = 0, TypeNormalMap = 1;
 
-        // The platforms that get an entry: the default and Android (this package's target), none overridden.
+        // The platforms that get an entry: the default and Android (this package's target), Android overridden where
+        // AndroidFormat says.
         static readonly string[] s_Platforms = { "DefaultTexturePlatform", "Android" };
 
         public static string Contents(string guid, TextureImportSettings s)
@@ -52,6 +56,7 @@ namespace SailingPlus.ARWater.Tools.Textures
             if (s.TextureType == TypeNormalMap && s.SRgb) throw new ArgumentException("a normal map is linear: Unity never samples it as sRGB", nameof(s));
             if (s.WrapMode != WrapRepeat && s.WrapMode != WrapClamp) throw new ArgumentOutOfRangeException(nameof(s), $"unsupported wrap mode {s.WrapMode}");
             if (s.FilterMode < 0 || s.FilterMode > 2) throw new ArgumentOutOfRangeException(nameof(s), $"unsupported filter mode {s.FilterMode}");
+            if (s.AndroidFormat != Astc.Automatic) Astc.BlockOf(s.AndroidFormat);
             if (s.MaxTextureSize < 32 || (s.MaxTextureSize & (s.MaxTextureSize - 1)) != 0)
                 throw new ArgumentOutOfRangeException(nameof(s), $"max texture size must be a power of two of 32 or more, got {s.MaxTextureSize}");
 
@@ -132,12 +137,13 @@ namespace SailingPlus.ARWater.Tools.Textures
                 L("    buildTarget: " + platform);
                 L("    maxTextureSize: " + s.MaxTextureSize);
                 L("    resizeAlgorithm: 0");
-                L("    textureFormat: -1");
+                int format = platform == "Android" ? s.AndroidFormat : Astc.Automatic;
+                L("    textureFormat: " + format);
                 L("    textureCompression: 1");
                 L("    compressionQuality: 50");
                 L("    crunchedCompression: 0");
                 L("    allowsAlphaSplitting: 0");
-                L("    overridden: 0");
+                L("    overridden: " + Bit(format != Astc.Automatic));
                 L("    ignorePlatformSupport: 0");
                 L("    androidETC2FallbackOverride: 0");
                 L("    forceMaximumCompressionQuality_BC6H_BC7: 0");
@@ -165,6 +171,18 @@ namespace SailingPlus.ARWater.Tools.Textures
             L("  assetBundleName: ");
             L("  assetBundleVariant: ");
             return b.ToString();
+        }
+
+        // The Android platform setting's textureFormat in a .meta's text (Astc.Automatic when not overridden or absent).
+        public static int AndroidFormat(string metaText)
+        {
+            var m = Regex.Match(metaText, @"^    buildTarget: Android\s*$(?<body>(?:\n    .*)*)", RegexOptions.Multiline);
+            if (!m.Success) return Astc.Automatic;
+            string body = m.Groups["body"].Value;
+            var overridden = Regex.Match(body, @"^    overridden: (\d)\s*$", RegexOptions.Multiline);
+            var format = Regex.Match(body, @"^    textureFormat: (-?\d+)\s*$", RegexOptions.Multiline);
+            if (!overridden.Success || overridden.Groups[1].Value != "1" || !format.Success) return Astc.Automatic;
+            return int.Parse(format.Groups[1].Value, System.Globalization.CultureInfo.InvariantCulture);
         }
 
         // The GUID in an existing .meta, or null when there is none.

@@ -35,7 +35,10 @@ namespace SailingPlus.ARWater.Tools.Textures
         public static IReadOnlyList<Output> GenerateAll() => new[]
         {
             new Output(FlowMapFile, Images.Png.Encode(FlowMap.Generate(), FlowMap.Format), TextureImportSettings.LinearData(clamp: false, readable: true)),
-            new Output(NormalMapFile, Images.Png.Encode(WaterNormalMap.Generate(), WaterNormalMap.Format), TextureImportSettings.LinearData(clamp: false)),
+            // ASTC 4x4 on Android: Automatic's 6x6 blurs the ripples' slopes and the thin caustic lines they carry
+            // (AstcTests).
+            new Output(NormalMapFile, Images.Png.Encode(WaterNormalMap.Generate(), WaterNormalMap.Format),
+                new TextureImportSettings { TextureType = TextureMeta.TypeDefault, SRgb = false, WrapMode = TextureMeta.WrapRepeat, AndroidFormat = Astc.Block4x4 }),
             new Output(SunMapFile, Images.Png.Encode(SunMap.Generate(), SunMap.Format), TextureImportSettings.LinearData(clamp: true)),
         };
 
