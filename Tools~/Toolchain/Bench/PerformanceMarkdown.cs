@@ -55,6 +55,10 @@ namespace SailingPlus.ARWater.Tools.Bench
                   $"the paper's phone dropped from {PaperTable1.Before.AverageFps} to {PaperTable1.AllEffects.AverageFps} fps on average ({Ratio(PaperTable1.AllEffects.RatioToBase)}, capped).\n\n"
                 : "No frame times in this run, so no ratio of the full stack to the base shader (see \"Frame times\").\n\n");
 
+            sb.Append("## The performance targets in this run\n\n");
+            sb.Append(PerformanceTargets.Section(r));
+            sb.Append('\n');
+
             sb.Append("## Adreno 619 estimate\n\n");
             sb.Append(EstimateSection(r));
             sb.Append('\n');
