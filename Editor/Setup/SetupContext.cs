@@ -152,6 +152,7 @@ namespace SailingPlus.ARWater.Editor
             if (importer == null) return;
             s.normalMapTextureType = importer.textureType;
             s.normalMapSrgb = importer.sRGBTexture;
+            s.normalMapAndroidOverridden = importer.GetPlatformTextureSettings("Android", out _, out s.normalMapAndroidFormat);
         }
 
         // What URP picks its main light from: RenderSettings.sun, else the brightest enabled directional light.

@@ -53,6 +53,7 @@ namespace SailingPlus.ARWater.Editor
         LightEstimationWithoutCameraManager,
         LightEstimationNotRequested,
         DepthTier,
+        NormalMapCompression,
     }
 
     internal readonly struct SetupIssue
@@ -121,6 +122,9 @@ namespace SailingPlus.ARWater.Editor
         public string normalMapPath;
         public TextureImporterType normalMapTextureType;
         public bool normalMapSrgb;
+        // Its Android platform override (TextureImporter.GetPlatformTextureSettings) and format; no override: Automatic.
+        public bool normalMapAndroidOverridden;
+        public TextureImporterFormat normalMapAndroidFormat;
         // An enabled ARLightEstimation, the ARCameraManager it reads (its own, else the one on its GameObject) and
         // what that manager requests.
         public bool hasLightEstimation;
@@ -200,7 +204,11 @@ namespace SailingPlus.ARWater.Editor
                     "No directional light in the scene: URP has no main light, so the water has no glint and the caustics stay transparent (both are its light). Add one (GameObject > Light > Directional Light).",
                     SetupFix.None));
 
-            if (s.normalMapImported) EvaluateNormalMapImport(s, issues);
+            if (s.normalMapImported)
+            {
+                EvaluateNormalMapImport(s, issues);
+                EvaluateNormalMapCompression(s, issues);
+            }
 
             if (s.hasLightEstimation) EvaluateLightEstimation(s, issues);
 
@@ -232,6 +240,38 @@ namespace SailingPlus.ARWater.Editor
             issues.Add(new SetupIssue(SetupCheck.NormalMapImport, SetupSeverity.Warning,
                 "The water's normal map (" + s.normalMapPath + ") " + what + ": the water reads the ripples' slopes from RG and its caustics from B (Textures/WaterWaves.png's layout). Set Texture Type to Default and turn sRGB off, or use the package's Textures/WaterWaves.png.",
                 SetupFix.None));
+        }
+
+        // Android compresses what is not overridden with its automatic format, ASTC 6x6 where Player Settings choose ASTC,
+        // which frays the thin caustic lines in B and blurs the slopes in RG (Tools~/README.md, "Textures": 0.155 of the
+        // slopes' contrast lost, 0.08 at ASTC 4x4). A note, not a warning: the water works either way.
+        static void EvaluateNormalMapCompression(SetupInputs s, List<SetupIssue> issues)
+        {
+            bool automatic = !s.normalMapAndroidOverridden || s.normalMapAndroidFormat == TextureImporterFormat.Automatic;
+            if (!automatic && KeepsNormalMapDetail(s.normalMapAndroidFormat)) return;
+            string how = automatic
+                ? "takes Android's automatic compression (ASTC 6x6 where Player Settings choose ASTC)"
+                : "compresses to " + s.normalMapAndroidFormat + " on Android";
+            issues.Add(new SetupIssue(SetupCheck.NormalMapCompression, SetupSeverity.Info,
+                "The water's normal map (" + s.normalMapPath + ") " + how + ", which frays its thin caustic lines and blurs its ripples. Override Android's format to ASTC 4x4, as Textures/WaterWaves.png does.",
+                SetupFix.None));
+        }
+
+        // ASTC 4x4 or an uncompressed format.
+        static bool KeepsNormalMapDetail(TextureImporterFormat format)
+        {
+            switch (format)
+            {
+                case TextureImporterFormat.ASTC_4x4:
+                case TextureImporterFormat.RGB24:
+                case TextureImporterFormat.RGBA32:
+                case TextureImporterFormat.ARGB32:
+                case TextureImporterFormat.RGB48:
+                case TextureImporterFormat.RGBA64:
+                    return true;
+                default:
+                    return false;
+            }
         }
 
         // The Texture Type menu's labels (Unity 6 Texture Import Settings).

@@ -41,6 +41,8 @@ namespace SailingPlus.ARWater.Tests
             normalMapPath = WaterWaves,
             normalMapTextureType = UnityEditor.TextureImporterType.Default,
             normalMapSrgb = false,
+            normalMapAndroidOverridden = true,
+            normalMapAndroidFormat = UnityEditor.TextureImporterFormat.ASTC_4x4,
             hasLightEstimation = true,
             lightEstimationHasCameraManager = true,
             requestedLightEstimation = UnityEngine.XR.ARFoundation.LightEstimation.MainLightDirection
@@ -313,6 +315,37 @@ namespace SailingPlus.ARWater.Tests
                 .And.EndWith("Set Texture Type to Default and turn sRGB off, or use the package's Textures/WaterWaves.png."));
         }
 
+        // Android's automatic compression (ASTC 6x6 with ASTC) or a coarser override frays the caustic lines: a note that
+        // says what to set. ASTC 4x4 (the package's own) and uncompressed formats keep the detail.
+        [Test]
+        public void ANormalMapAndroidCompressesCoarselyIsANoteThatSaysWhatToSet()
+        {
+            SetupInputs s = Good();
+            Assert.That(Issues(s).Any(i => i.check == SetupCheck.NormalMapCompression), Is.False, "ASTC 4x4, the package's own");
+            s.normalMapPath = "Assets/MyRipples.png";
+            s.normalMapAndroidOverridden = false;
+            s.normalMapAndroidFormat = UnityEditor.TextureImporterFormat.Automatic;
+            SetupIssue issue = Single(s, SetupCheck.NormalMapCompression);
+            Assert.That(issue.severity, Is.EqualTo(SetupSeverity.Info));
+            Assert.That(issue.fix, Is.EqualTo(SetupFix.None));
+            Assert.That(issue.message, Is.EqualTo("The water's normal map (Assets/MyRipples.png) takes Android's automatic compression (ASTC 6x6 where Player Settings choose ASTC), which frays its thin caustic lines and blurs its ripples. Override Android's format to ASTC 4x4, as Textures/WaterWaves.png does."));
+
+            s.normalMapAndroidOverridden = true;
+            foreach (var coarse in new[] { UnityEditor.TextureImporterFormat.ASTC_6x6, UnityEditor.TextureImporterFormat.ASTC_8x8, UnityEditor.TextureImporterFormat.ETC2_RGB4 })
+            {
+                s.normalMapAndroidFormat = coarse;
+                Assert.That(Single(s, SetupCheck.NormalMapCompression).message, Does.StartWith("The water's normal map (Assets/MyRipples.png) compresses to " + coarse + " on Android, which frays"));
+            }
+            foreach (var fine in new[] { UnityEditor.TextureImporterFormat.ASTC_4x4, UnityEditor.TextureImporterFormat.RGBA32, UnityEditor.TextureImporterFormat.RGB24 })
+            {
+                s.normalMapAndroidFormat = fine;
+                Assert.That(Issues(s).Any(i => i.check == SetupCheck.NormalMapCompression), Is.False, fine.ToString());
+            }
+            // Overridden with Automatic: Android's automatic format still.
+            s.normalMapAndroidFormat = UnityEditor.TextureImporterFormat.Automatic;
+            Assert.That(Single(s, SetupCheck.NormalMapCompression).message, Does.Contain("takes Android's automatic compression"));
+        }
+
         // No texture, or one no TextureImporter made (a render texture, a texture built by script): nothing to check,
         // whatever the other fields hold.
         [Test]
@@ -323,7 +356,8 @@ namespace SailingPlus.ARWater.Tests
             s.normalMapPath = "";
             s.normalMapTextureType = UnityEditor.TextureImporterType.NormalMap;
             s.normalMapSrgb = true;
-            Assert.That(Issues(s).Any(i => i.check == SetupCheck.NormalMapImport), Is.False);
+            s.normalMapAndroidOverridden = false;
+            Assert.That(Issues(s).Any(i => i.check == SetupCheck.NormalMapImport || i.check == SetupCheck.NormalMapCompression), Is.False);
         }
 
         [Test]

@@ -53,6 +53,21 @@ namespace SailingPlus.ARWater.Tools.Tests.Emulation
             Assert.That(AssetImporter.GetAtPath(""), Is.Null);
         }
 
+        // Each platform entry of the .meta: the package's normal map overrides Android to ASTC 4x4, the flow map does not.
+        [Test]
+        public void ThePlatformSettingsFollowTheMetaFile()
+        {
+            EmulatedPackage.NewLoader().InstallInEditor();
+            var waves = (TextureImporter)AssetImporter.GetAtPath(WaterWaves);
+            Assert.That(waves.GetPlatformTextureSettings("Android", out int size, out TextureImporterFormat format), Is.True);
+            Assert.That((size, format), Is.EqualTo((2048, TextureImporterFormat.ASTC_4x4)));
+            Assert.That(waves.GetPlatformTextureSettings("iPhone", out _, out TextureImporterFormat none), Is.False, "no entry");
+            Assert.That(none, Is.EqualTo(TextureImporterFormat.Automatic));
+            var flow = (TextureImporter)AssetImporter.GetAtPath(AssetLoader.PackagePrefix + "Textures/FlowMap.png");
+            Assert.That(flow.GetPlatformTextureSettings("Android", out _, out TextureImporterFormat automatic), Is.False, "an entry, not overridden");
+            Assert.That(automatic, Is.EqualTo(TextureImporterFormat.Automatic));
+        }
+
         [Test]
         public void TheSamplesWaterWithThePackagesNormalMapHasNoImportIssue()
         {
@@ -66,6 +81,21 @@ namespace SailingPlus.ARWater.Tools.Tests.Emulation
             Assert.That(inputs.normalMapTextureType, Is.EqualTo(TextureImporterType.Default));
             Assert.That(inputs.normalMapSrgb, Is.False);
             Assert.That(ImportIssues(inputs), Is.Empty);
+            Assert.That((inputs.normalMapAndroidOverridden, inputs.normalMapAndroidFormat), Is.EqualTo((true, TextureImporterFormat.ASTC_4x4)));
+            Assert.That(SetupRules.Evaluate(inputs).Where(i => i.check == SetupCheck.NormalMapCompression), Is.Empty);
+        }
+
+        // A copy with Unity's defaults for Android (no override) gets the note.
+        [Test]
+        public void ATextureWithAndroidsAutomaticCompressionGetsANote()
+        {
+            Texture2D texture = ImportedCopy(TextureImportSettings.LinearData(clamp: false));
+            SetupInputs inputs = Gather(WaterWith(texture));
+            Assert.That(inputs.normalMapAndroidOverridden, Is.False);
+            Assert.That(ImportIssues(inputs), Is.Empty, "the import itself is right");
+            SetupIssue note = SetupRules.Evaluate(inputs).Single(i => i.check == SetupCheck.NormalMapCompression);
+            Assert.That(note.severity, Is.EqualTo(SetupSeverity.Info));
+            Assert.That(note.message, Does.StartWith("The water's normal map (" + AssetLoader.PackagePrefix + "Textures/MyRipples.png) takes Android's automatic compression"));
         }
 
         // The package's texture under another name, with the .meta Unity writes for `settings`, loaded through a loader

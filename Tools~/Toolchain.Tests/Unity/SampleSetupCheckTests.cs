@@ -119,6 +119,9 @@ namespace SailingPlus.ARWater.Tools.Tests.Unity
             inputs.normalMapPath = AssetLoader.PackagePrefix + Path.GetRelativePath(RepoPaths.Root, texture).Replace('\\', '/');
             inputs.normalMapTextureType = (UnityEditor.TextureImporterType)int.Parse(Regex.Match(importer, @"^  textureType: (\d+)$", RegexOptions.Multiline).Groups[1].Value);
             inputs.normalMapSrgb = Regex.Match(importer, @"^    sRGBTexture: (\d)$", RegexOptions.Multiline).Groups[1].Value == "1";
+            int android = SailingPlus.ARWater.Tools.Textures.TextureMeta.AndroidFormat(importer);
+            inputs.normalMapAndroidOverridden = android != SailingPlus.ARWater.Tools.Textures.Astc.Automatic;
+            inputs.normalMapAndroidFormat = (UnityEditor.TextureImporterFormat)android;
 
             // URP's main light: an enabled directional Light on an active GameObject.
             inputs.hasDirectionalLight = s.Scene.OfType("Light").Any(l => l["m_Type"].Int == 1 && l["m_Enabled"].Int == 1
@@ -188,6 +191,7 @@ namespace SailingPlus.ARWater.Tools.Tests.Unity
             Assert.That(inputs.requestedLightEstimation, Is.EqualTo(SailingPlus.ARWater.AR.EstimatedLight.EnvironmentalHdr));
             Assert.That(inputs.normalMapPath, Is.EqualTo(AssetLoader.PackagePrefix + "Textures/WaterWaves.png"));
             Assert.That(inputs.normalMapTextureType == UnityEditor.TextureImporterType.Default && !inputs.normalMapSrgb, Is.True, "the normal map is imported Default, linear");
+            Assert.That(inputs.normalMapAndroidFormat, Is.EqualTo(UnityEditor.TextureImporterFormat.ASTC_4x4), "and compressed ASTC 4x4 on Android");
         }
 
         [Test]
