@@ -1,7 +1,7 @@
 using System;
-using System.Diagnostics;
 using System.IO;
 using SailingPlus.ARWater.Tools.Images;
+using SailingPlus.ARWater.Tools.Shaders;
 
 namespace SailingPlus.ARWater.Tools.Textures
 {
@@ -14,8 +14,8 @@ namespace SailingPlus.ARWater.Tools.Textures
         // TextureImporterFormat values of the ASTC blocks (csharp-api.tsv) and -1, Automatic.
         public const int Automatic = -1, Block4x4 = 48, Block5x5 = 49, Block6x6 = 50, Block8x8 = 51;
 
-        // The block a platform setting gives on Android with ASTC. Automatic: 6x6, the block Unity picks for a Normal
-        // quality RGB(A) texture (its choice is native code; 6x6 is what the inspector reports for it).
+        // The block a platform setting gives on Android with ASTC. Automatic: 6x6, the block users report Unity picking for
+        // a Normal quality RGB(A) texture (its choice is native code, not verified here).
         public static string BlockOf(int importerFormat) => importerFormat switch
         {
             Automatic or Block6x6 => "6x6",
@@ -35,13 +35,9 @@ namespace SailingPlus.ARWater.Tools.Textures
             try
             {
                 // -tl: compress and decompress, linear LDR (the textures are imported with sRGB off); -medium: Normal quality.
-                var psi = new ProcessStartInfo(tool) { RedirectStandardOutput = true, RedirectStandardError = true, UseShellExecute = false };
-                foreach (string a in new[] { "-tl", pngPath, output, block, "-medium", "-silent" }) psi.ArgumentList.Add(a);
-                using var process = Process.Start(psi) ?? throw new InvalidOperationException("cannot start " + tool);
-                string stdout = process.StandardOutput.ReadToEnd(), stderr = process.StandardError.ReadToEnd();
-                process.WaitForExit();
-                if (process.ExitCode != 0 || !File.Exists(output))
-                    throw new InvalidOperationException($"astcenc failed on {pngPath} ({block}, exit {process.ExitCode}): {(stderr + stdout).Trim()}");
+                var run = ShaderTools.Run(tool, new[] { "-tl", pngPath, output, block, "-medium", "-silent" }, Directory.GetCurrentDirectory());
+                if (run.ExitCode != 0 || !File.Exists(output))
+                    throw new InvalidOperationException($"astcenc failed on {pngPath} ({block}, exit {run.ExitCode}): {run.Output}");
                 return Png.Read(output);
             }
             finally
@@ -75,15 +71,6 @@ namespace SailingPlus.ARWater.Tools.Textures
             return result;
         }
 
-        static string Find()
-        {
-            foreach (string dir in (Environment.GetEnvironmentVariable("PATH") ?? "").Split(Path.PathSeparator))
-            {
-                if (dir.Length == 0) continue;
-                string path = Path.Combine(dir, "astcenc");
-                if (File.Exists(path)) return path;
-            }
-            return null;
-        }
+        static string Find() => ShaderTools.Find("astcenc");
     }
 }
